@@ -1,0 +1,162 @@
+#include "throwkit/cli.hpp"
+
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <new>
+
+#include "throwkit/error.hpp"
+#include "throwkit/version.hpp"
+
+namespace throwkit::cli {
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string strip_deg(const std::string& text, bool* had_deg) {
+  *had_deg = ends_with(text, "deg");
+  return *had_deg ? text.substr(0, text.size() - 3) : text;
+}
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::string::size_type begin = 0;
+  while (true) {
+    auto end = text.find(sep, begin);
+    parts.push_back(text.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
+    if (end == std::string::npos) break;
+    begin = end + 1;
+  }
+  return parts;
+}
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+}  // namespace
+
+double parse_double(const std::string& opt, const std::string& text) {
+  const char* s = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  double v = std::strtod(s, &end);
+  if (text.empty() || end == s || *end != '\0' || !std::isfinite(v) || errno == ERANGE)
+    throw usage_error(opt + ": '" + text + "' is not a finite number");
+  return v;
+}
+
+double parse_angle(const std::string& opt, const std::string& text) {
+  bool deg = false;
+  std::string number = strip_deg(text, &deg);
+  double v = parse_double(opt, number);
+  return deg ? v * kDegToRad : v;
+}
+
+long parse_int(const std::string& opt, const std::string& text, long lo, long hi) {
+  const char* s = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  long v = std::strtol(s, &end, 10);
+  if (text.empty() || end == s || *end != '\0' || errno == ERANGE)
+    throw usage_error(opt + ": '" + text + "' is not an integer");
+  if (v < lo || v > hi)
+    throw usage_error(opt + ": " + text + " is out of range [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "]");
+  return v;
+}
+
+std::vector<double> parse_list(const std::string& opt, const std::string& text, int expected) {
+  std::vector<double> values;
+  for (const auto& part : split(text, ',')) values.push_back(parse_double(opt, part));
+  if (expected >= 0 && static_cast<int>(values.size()) != expected)
+    throw usage_error(opt + ": expected " + std::to_string(expected) + " comma-separated values, got " +
+                      std::to_string(values.size()));
+  return values;
+}
+
+long Range::count() const {
+  if (step == 0) return 1;
+  return static_cast<long>(std::floor((stop - start) / step + 1e-9)) + 1;
+}
+
+std::vector<double> Range::values() const {
+  std::vector<double> v;
+  long n = count();
+  v.reserve(static_cast<size_t>(n));
+  for (long i = 0; i < n; ++i) v.push_back(start + static_cast<double>(i) * step);
+  return v;
+}
+
+std::string Range::to_string() const {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.17g:%.17g:%.17g", start, step, stop);
+  return buf;
+}
+
+Range parse_range(const std::string& opt, const std::string& text, bool angle) {
+  bool all_deg = false;
+  std::string body = angle ? strip_deg(text, &all_deg) : text;
+  auto parts = split(body, ':');
+  if (parts.size() != 1 && parts.size() != 3)
+    throw usage_error(opt + ": '" + text + "' is not START:STEP:STOP");
+  std::vector<double> v;
+  for (const auto& part : parts) {
+    double x = angle ? parse_angle(opt, part) : parse_double(opt, part);
+    v.push_back(all_deg ? x * kDegToRad : x);
+  }
+  Range r;
+  if (v.size() == 1) {
+    r.start = r.stop = v[0];
+    return r;
+  }
+  r.start = v[0];
+  r.step = v[1];
+  r.stop = v[2];
+  if (!(r.step > 0)) throw usage_error(opt + ": step must be > 0 in '" + text + "'");
+  if (r.stop < r.start) throw usage_error(opt + ": STOP is below START in '" + text + "'");
+  if (r.count() > 100000000L) throw usage_error(opt + ": '" + text + "' has too many points");
+  return r;
+}
+
+std::string command_line(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) {
+    if (i) s += ' ';
+    s += argv[i];
+  }
+  return s;
+}
+
+int run_tool(const char* name, int argc, char** argv, int (*body)(int, char**)) {
+  int status = 0;
+  try {
+    status = body(argc, argv);
+  } catch (const Error& e) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "%s: %s\n", name, e.what());
+    status = static_cast<int>(e.code());
+  } catch (const std::bad_alloc&) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "%s: out of memory\n", name);
+    status = static_cast<int>(Exit::internal);
+  } catch (const std::exception& e) {
+    std::fflush(stdout);
+    std::fprintf(stderr, "%s: internal error: %s\n", name, e.what());
+    status = static_cast<int>(Exit::internal);
+  }
+  std::cout.flush();
+  if (std::fflush(stdout) != 0 || std::fclose(stdout) != 0) {
+    std::fprintf(stderr, "%s: writing to standard output failed: %s\n", name, std::strerror(errno));
+    if (status == 0) status = static_cast<int>(Exit::internal);
+  }
+  return status;
+}
+
+const char* version() { return "throwkit " THROWKIT_VERSION; }
+
+}  // namespace throwkit::cli

@@ -1,0 +1,44 @@
+// Command-line helpers shared by every tool: strict number parsing, inclusive ranges,
+// lists, and the wrapper that maps throwkit::Error to a one-line message and exit status.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace throwkit::cli {
+
+//! Strict finite double; throws usage_error "OPT: 'TEXT' is not a finite number".
+double parse_double(const std::string& opt, const std::string& text);
+//! Angle in radians; a trailing "deg" means degrees ("45deg", "-90deg"); plain numbers are radians.
+double parse_angle(const std::string& opt, const std::string& text);
+//! Strict integer in [lo, hi].
+long parse_int(const std::string& opt, const std::string& text, long lo, long hi);
+//! Comma-separated finite doubles; when expected >= 0 the count must match.
+std::vector<double> parse_list(const std::string& opt, const std::string& text, int expected = -1);
+
+//! Inclusive grid START:STEP:STOP, or a single value START (step 0, one point).
+struct Range {
+  double start = 0, step = 0, stop = 0;  //!< [unit of the option; radians for angles]
+  //! Number of points: floor((stop - start) / step + 1e-9) + 1.
+  long count() const;
+  //! The points start + i*step, i < count() (computed by multiplication, not accumulation).
+  std::vector<double> values() const;
+  //! "START:STEP:STOP" with %.17g, for metadata.
+  std::string to_string() const;
+};
+//! Parses START:STEP:STOP (each may carry "deg" when angle is true, e.g. "-90:15:90deg" where
+//! a trailing "deg" applies to all three). Errors: step <= 0, stop < start, non-finite values.
+Range parse_range(const std::string& opt, const std::string& text, bool angle = false);
+
+//! Joins argv with spaces (for the `command` metadata key).
+std::string command_line(int argc, char** argv);
+
+//! Runs body(argc, argv) and turns exceptions into "NAME: message" on stderr plus the
+//! mapped exit status; flushes and closes stdout, reporting a failed close (full disk) as exit 4.
+int run_tool(const char* name, int argc, char** argv, int (*body)(int, char**));
+
+//! Version string of the toolchain ("throwkit X.Y.Z").
+const char* version();
+
+}  // namespace throwkit::cli

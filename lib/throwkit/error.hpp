@@ -1,0 +1,40 @@
+// throwkit's one error model: library code throws throwkit::Error, whose exit code
+// tells a tool how to end (see DESIGN.md, "CLI").
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace throwkit {
+
+//! Process exit statuses shared by every tool.
+enum class Exit : int {
+  ok = 0,           //!< success
+  no_solution = 1,  //!< ran fine but found nothing feasible
+  usage = 2,        //!< bad command line
+  bad_input = 3,    //!< missing, unreadable, corrupted or out-of-range input
+  internal = 4,     //!< a bug or resource failure
+};
+
+//! An error with a one-line message (no trailing newline) and the exit status it maps to.
+class Error : public std::runtime_error {
+ public:
+  Error(Exit code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  Exit code() const { return code_; }
+
+ private:
+  Exit code_;
+};
+
+//! Bad command line: exit 2.
+inline Error usage_error(const std::string& message) { return Error(Exit::usage, message); }
+//! Bad input data (file, number, target): exit 3. Name the file or value in the message.
+inline Error input_error(const std::string& message) { return Error(Exit::bad_input, message); }
+//! Input error about a file: "FILE: what".
+inline Error file_error(const std::string& path, const std::string& what) {
+  return Error(Exit::bad_input, path + ": " + what);
+}
+//! Internal failure (bug, I/O failure while writing): exit 4.
+inline Error internal_error(const std::string& message) { return Error(Exit::internal, message); }
+
+}  // namespace throwkit

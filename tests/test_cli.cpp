@@ -1,0 +1,67 @@
+#include "throwkit/cli.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "throwkit/error.hpp"
+
+using throwkit::Error;
+using throwkit::Exit;
+namespace cli = throwkit::cli;
+
+static Exit code_of(void (*f)()) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.code();
+  }
+  return Exit::ok;
+}
+
+TEST(Cli, ParsesFiniteDoublesStrictly) {
+  EXPECT_DOUBLE_EQ(cli::parse_double("--x", "1.5"), 1.5);
+  EXPECT_DOUBLE_EQ(cli::parse_double("--x", "-2e-3"), -2e-3);
+  EXPECT_EQ(code_of([] { cli::parse_double("--x", "nan"); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_double("--x", "inf"); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_double("--x", "1.5m"); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_double("--x", ""); }), Exit::usage);
+}
+
+TEST(Cli, AnglesAcceptDegSuffix) {
+  EXPECT_NEAR(cli::parse_angle("--a", "90deg"), M_PI / 2, 1e-15);
+  EXPECT_DOUBLE_EQ(cli::parse_angle("--a", "0.5"), 0.5);
+}
+
+TEST(Cli, InclusiveRanges) {
+  auto r = cli::parse_range("--land-vr", "0.2:0.05:1.95");
+  EXPECT_EQ(r.count(), 36);
+  auto v = r.values();
+  EXPECT_DOUBLE_EQ(v.front(), 0.2);
+  EXPECT_NEAR(v.back(), 1.95, 1e-12);
+  auto z = cli::parse_range("--land-vz", "-5:0.05:-2.05");
+  EXPECT_EQ(z.count(), 60);
+  auto phi = cli::parse_range("--phi", "-90:15:90deg", true);
+  EXPECT_EQ(phi.count(), 13);
+  EXPECT_NEAR(phi.values().back(), M_PI / 2, 1e-12);
+  auto one = cli::parse_range("--z", "0.3");
+  EXPECT_EQ(one.count(), 1);
+}
+
+TEST(Cli, RejectsNonsenseRanges) {
+  EXPECT_EQ(code_of([] { cli::parse_range("--r", "0:0:1"); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_range("--r", "0:-1:1"); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_range("--r", "1:0.1:0"); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_range("--r", "0:nan:1"); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_range("--r", "0:1"); }), Exit::usage);
+}
+
+TEST(Cli, ListsAndIntegers) {
+  auto v = cli::parse_list("--q", "0,1.5,-2", 3);
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_DOUBLE_EQ(v[2], -2);
+  EXPECT_EQ(code_of([] { cli::parse_list("--q", "0,1", 3); }), Exit::usage);
+  EXPECT_EQ(cli::parse_int("--n", "7", 1, 10), 7);
+  EXPECT_EQ(code_of([] { cli::parse_int("--n", "11", 1, 10); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_int("--n", "3x", 1, 10); }), Exit::usage);
+}

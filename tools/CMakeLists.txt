@@ -1,0 +1,7 @@
+# One executable per file; each parses options, calls libthrowkit, maps results to exit codes.
+function(throwkit_tool name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE throwkit throwkit_warnings)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
