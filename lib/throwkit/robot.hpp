@@ -1,0 +1,68 @@
+// Robot model: a URDF loaded with urdfdom, converted to a KDL chain base -> tip by our own
+// small conversion (fixed joints fold into segment frames), joint limits from the URDF, and the
+// limits profile for what URDF cannot hold. Kinematics (FK, Jacobian) lives in kinematics.hpp.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <kdl/chain.hpp>
+
+namespace throwkit {
+
+//! Joint limits of the chain's movable joints, in chain order.
+struct JointLimits {
+  Eigen::VectorXd q_min;   //!< lower position limit [rad]
+  Eigen::VectorXd q_max;   //!< upper position limit [rad]
+  Eigen::VectorXd dq_max;  //!< symmetric velocity limit, dq in [-dq_max, dq_max] [rad/s]
+};
+
+//! Limits URDF cannot hold, from a `key = value` text file (share/robots/panda.limits).
+struct LimitsProfile {
+  Eigen::VectorXd ddq_max;   //!< joint acceleration limits [rad/s^2] (empty = unknown)
+  Eigen::VectorXd dddq_max;  //!< joint jerk limits [rad/s^3] (empty = unknown)
+  double cart_speed_max = std::numeric_limits<double>::infinity();      //!< tip speed [m/s]
+  double cart_accel_max = std::numeric_limits<double>::infinity();      //!< tip acceleration [m/s^2]
+  double cart_rot_speed_max = std::numeric_limits<double>::infinity();  //!< tip rotation rate [rad/s]
+  std::string base_link;  //!< default base link ("" = none)
+  std::string tip_link;   //!< default tip link ("" = none)
+
+  //! Parses PATH; unknown keys, malformed lines or bad numbers -> file_error naming the line.
+  static LimitsProfile load(const std::string& path);
+};
+
+//! A serial chain from a URDF. Immutable after load; share it between threads freely.
+class RobotModel {
+ public:
+  //! Loads URDF_PATH and builds the chain BASE_LINK -> TIP_LINK. Errors (file_error, exit 3):
+  //! missing/malformed URDF, unknown link, tip not below base, a joint in the chain that is
+  //! neither revolute nor fixed, a revolute joint without position or velocity limits.
+  static RobotModel load(const std::string& urdf_path, const std::string& base_link,
+                         const std::string& tip_link);
+
+  int dof() const { return static_cast<int>(joint_names_.size()); }
+  const KDL::Chain& chain() const { return chain_; }
+  const JointLimits& limits() const { return limits_; }
+  const std::vector<std::string>& joint_names() const { return joint_names_; }
+  const std::string& urdf_path() const { return urdf_path_; }
+  const std::string& urdf_sha256() const { return urdf_sha256_; }  //!< hex digest of the file
+  const std::string& base_link() const { return base_link_; }
+  const std::string& tip_link() const { return tip_link_; }
+
+ private:
+  KDL::Chain chain_;
+  JointLimits limits_;
+  std::vector<std::string> joint_names_;
+  std::string urdf_path_, urdf_sha256_, base_link_, tip_link_;
+};
+
+//! Folder of shipped data: $THROWKIT_SHARE if set, else the installed share/throwkit,
+//! else the source tree's share/ (build-tree runs).
+std::string share_dir();
+//! share_dir()/robots/panda.urdf and share_dir()/robots/panda.limits.
+std::string default_robot_urdf();
+std::string default_limits_profile();
+
+}  // namespace throwkit
