@@ -5,7 +5,7 @@ PREFIX     ?= /usr/local
 JOBS       ?= $(shell nproc)
 CMAKE_ARGS ?=
 
-.PHONY: all build configure deps test demo install clean
+.PHONY: all build configure deps test demo data install clean
 
 all: build
 
@@ -23,6 +23,10 @@ build: configure
 test: deps
 	$(MAKE) build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+data: deps
+	$(MAKE) build
+	$(MAKE) -f scripts/data.mk BIN=$(BUILD)/bin
 
 demo: deps
 	$(MAKE) build
