@@ -1,0 +1,126 @@
+// Kinematics (KDL recursive FK + Jacobian solvers) and PositionFk (folded fixed frames).
+#include "throwkit/kinematics.hpp"
+
+#include <cmath>
+#include <string>
+
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/jacobian.hpp>
+#include <kdl/jntarray.hpp>
+
+#include "throwkit/error.hpp"
+
+namespace throwkit {
+
+namespace {
+
+void check_size(const char* what, Eigen::Index got, int dof) {
+  if (got != dof)
+    throw internal_error(std::string(what) + ": q has " + std::to_string(got) + " entries, chain has " +
+                         std::to_string(dof) + " joints");
+}
+
+Eigen::Isometry3d to_eigen(const KDL::Frame& f) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    T.translation()(r) = f.p(r);
+    for (int c = 0; c < 3; ++c) T.linear()(r, c) = f.M(r, c);
+  }
+  return T;
+}
+
+}  // namespace
+
+struct Kinematics::Impl {
+  KDL::Chain chain;  // own copy: the solvers below keep a reference to it
+  KDL::ChainFkSolverPos_recursive fk;
+  KDL::ChainJntToJacSolver jac;
+  KDL::JntArray q;
+  KDL::Frame frame;
+  KDL::Jacobian J;
+
+  explicit Impl(const KDL::Chain& c)
+      : chain(c), fk(chain), jac(chain), q(chain.getNrOfJoints()), J(chain.getNrOfJoints()) {}
+
+  int dof() const { return static_cast<int>(chain.getNrOfJoints()); }
+
+  void forward(const Eigen::VectorXd& qin, const char* what) {
+    check_size(what, qin.size(), dof());
+    q.data = qin;
+    const int rc = fk.JntToCart(q, frame);
+    if (rc < 0) throw internal_error(std::string(what) + ": KDL FK failed: " + fk.strError(rc));
+  }
+};
+
+Kinematics::Kinematics(const RobotModel& model) : impl_(std::make_unique<Impl>(model.chain())) {}
+Kinematics::~Kinematics() = default;
+Kinematics::Kinematics(Kinematics&&) noexcept = default;
+Kinematics& Kinematics::operator=(Kinematics&&) noexcept = default;
+
+int Kinematics::dof() const { return impl_->dof(); }
+
+Eigen::Vector3d Kinematics::position(const Eigen::VectorXd& q) {
+  impl_->forward(q, "Kinematics::position");
+  const KDL::Vector& p = impl_->frame.p;
+  return Eigen::Vector3d(p.x(), p.y(), p.z());
+}
+
+Eigen::Isometry3d Kinematics::pose(const Eigen::VectorXd& q) {
+  impl_->forward(q, "Kinematics::pose");
+  return to_eigen(impl_->frame);
+}
+
+void Kinematics::jacobian(const Eigen::VectorXd& q, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) {
+  Impl& k = *impl_;
+  check_size("Kinematics::jacobian", q.size(), k.dof());
+  k.q.data = q;
+  const int rc = k.jac.JntToJac(k.q, k.J);
+  if (rc < 0) throw internal_error(std::string("Kinematics::jacobian: KDL failed: ") + k.jac.strError(rc));
+  J = k.J.data;
+}
+
+PositionFk::PositionFk(const RobotModel& model) {
+  // Each segment is Trans(o) Rot(a, q) Trans(-o) f_tip = [Trans(o) C] Rz(q) [C^T Trans(-o) f_tip]
+  // with C z = a; neighbouring fixed parts multiply into one M_k.
+  Eigen::Isometry3d left = Eigen::Isometry3d::Identity();
+  for (const KDL::Segment& s : model.chain().segments) {
+    const KDL::Joint& j = s.getJoint();
+    const Eigen::Isometry3d f_tip = to_eigen(s.getFrameToTip());
+    if (j.getType() == KDL::Joint::Fixed) {
+      left = left * f_tip;
+      continue;
+    }
+    if (j.getType() != KDL::Joint::RotAxis && j.getType() != KDL::Joint::RotX &&
+        j.getType() != KDL::Joint::RotY && j.getType() != KDL::Joint::RotZ)
+      throw internal_error("PositionFk: joint '" + j.getName() + "' is not revolute");
+    const KDL::Vector o = j.JointOrigin(), a = j.JointAxis();
+    // C = [e1 e2 a]: any right-handed orthonormal basis whose z column is the axis.
+    const Eigen::Vector3d az = Eigen::Vector3d(a.x(), a.y(), a.z()).normalized();
+    const Eigen::Vector3d e1 = az.unitOrthogonal();
+    Eigen::Isometry3d C = Eigen::Isometry3d::Identity();
+    C.linear() << e1, az.cross(e1), az;
+    const Eigen::Translation3d to_o(o.x(), o.y(), o.z());
+    const Eigen::Isometry3d M = left * to_o * C;
+    R_.push_back(M.linear());
+    p_.push_back(M.translation());
+    left = C.inverse() * to_o.inverse() * f_tip;
+  }
+  R_.push_back(left.linear());
+  p_.push_back(left.translation());
+}
+
+Eigen::Vector3d PositionFk::position(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  const int n = dof();
+  check_size("PositionFk::position", q.size(), n);
+  Eigen::Vector3d v = p_[n];
+  for (int k = n - 1; k >= 0; --k) {
+    const double c = std::cos(q[k]), s = std::sin(q[k]);
+    const Eigen::Vector3d w(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
+    v.noalias() = R_[k] * w;
+    v += p_[k];
+  }
+  return v;
+}
+
+}  // namespace throwkit

@@ -1,0 +1,190 @@
+// RobotModel / LimitsProfile / share_dir: the shipped Panda model reads back Franka's published
+// limits, and every bad URDF or profile gives its own clear message with exit code 3.
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "throwkit/error.hpp"
+#include "throwkit/robot.hpp"
+
+using throwkit::Error;
+using throwkit::Exit;
+using throwkit::LimitsProfile;
+using throwkit::RobotModel;
+
+namespace {
+
+const std::string kShare = THROWKIT_SHARE_DIR;
+const std::string kData = std::string(THROWKIT_TEST_DIR) + "/data/";
+const std::string kPanda = kShare + "/robots/panda.urdf";
+
+RobotModel load_panda() { return RobotModel::load(kPanda, "panda_link0", "panda_grasptarget"); }
+
+// Runs f, expects a throwkit::Error with exit 3 whose message contains every one of `parts`.
+void expect_bad_input(const std::function<void()>& f, const std::vector<std::string>& parts) {
+  try {
+    f();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), Exit::bad_input) << e.what();
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "multi-line message: " << msg;
+    for (const std::string& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+    return;
+  }
+  ADD_FAILURE() << "no throwkit::Error thrown";
+}
+
+// sha256sum(1) of a file: an implementation independent of ours.
+std::string sha256sum(const std::string& path) {
+  FILE* p = popen(("sha256sum '" + path + "'").c_str(), "r");
+  if (p == nullptr) return "";
+  char buf[65] = {0};
+  const size_t n = fread(buf, 1, 64, p);
+  pclose(p);
+  return std::string(buf, n);
+}
+
+}  // namespace
+
+TEST(RobotModel, PandaChainAndPublishedLimits) {
+  const RobotModel m = load_panda();
+  ASSERT_EQ(m.dof(), 7);
+  EXPECT_EQ(m.chain().getNrOfJoints(), 7u);
+  const double lo[7] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
+  const double hi[7] = {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973};
+  const double vel[7] = {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61};
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_EQ(m.joint_names()[i], "panda_joint" + std::to_string(i + 1));
+    EXPECT_EQ(m.limits().q_min[i], lo[i]) << i;
+    EXPECT_EQ(m.limits().q_max[i], hi[i]) << i;
+    EXPECT_EQ(m.limits().dq_max[i], vel[i]) << i;
+  }
+  EXPECT_EQ(m.base_link(), "panda_link0");
+  EXPECT_EQ(m.tip_link(), "panda_grasptarget");
+  EXPECT_EQ(m.urdf_path(), kPanda);
+}
+
+TEST(RobotModel, Sha256MatchesSha256sum) {
+  const RobotModel m = load_panda();
+  const std::string ref = sha256sum(kPanda);
+  ASSERT_EQ(ref.size(), 64u) << "sha256sum unavailable";
+  EXPECT_EQ(m.urdf_sha256(), ref);
+}
+
+TEST(RobotModel, ShorterChainFromSameUrdf) {
+  // Flange only: the fingers (prismatic) and the hand are not on this chain either way.
+  const RobotModel m = RobotModel::load(kPanda, "panda_link2", "panda_link8");
+  EXPECT_EQ(m.dof(), 5);
+  EXPECT_EQ(m.joint_names().front(), "panda_joint3");
+  EXPECT_EQ(m.limits().q_min[1], -3.0718);
+}
+
+TEST(RobotModel, LimitedContinuousJointAccepted) {
+  const RobotModel m = RobotModel::load(kData + "twisted_chain.ok.urdf", "world", "tip");
+  ASSERT_EQ(m.dof(), 3);
+  EXPECT_EQ(m.joint_names()[1], "j2");
+  EXPECT_EQ(m.limits().q_min[1], -3.0);
+  EXPECT_EQ(m.limits().q_max[1], 3.0);
+  EXPECT_EQ(m.limits().dq_max[1], 2.5);
+}
+
+TEST(RobotModel, MissingFile) {
+  expect_bad_input([] { RobotModel::load(kData + "no_such.urdf", "a", "b"); },
+                   {"no_such.urdf", "cannot open URDF", "No such file"});
+}
+
+TEST(RobotModel, MalformedUrdf) {
+  expect_bad_input([] { RobotModel::load(kData + "malformed.bad.urdf", "a", "b"); },
+                   {"malformed.bad.urdf: ", "not a valid URDF"});
+}
+
+TEST(RobotModel, UnknownLink) {
+  expect_bad_input([] { RobotModel::load(kPanda, "panda_link0", "panda_gripper_tip"); },
+                   {"panda.urdf: ", "unknown link 'panda_gripper_tip'"});
+  expect_bad_input([] { RobotModel::load(kPanda, "world", "panda_link8"); }, {"unknown link 'world'"});
+}
+
+TEST(RobotModel, TipNotBelowBase) {
+  expect_bad_input([] { RobotModel::load(kPanda, "panda_link3", "panda_link1"); },
+                   {"tip link 'panda_link1' is not below base link 'panda_link3'"});
+  expect_bad_input([] { RobotModel::load(kPanda, "panda_link3", "panda_link3"); }, {"same link"});
+}
+
+TEST(RobotModel, NonRevoluteJointInChain) {
+  expect_bad_input([] { RobotModel::load(kData + "prismatic_in_chain.bad.urdf", "base", "tip"); },
+                   {"joint 'j_slide' is prismatic", "only revolute and fixed"});
+  // The fingers are prismatic: asking for a chain through one must fail the same way.
+  expect_bad_input([] { RobotModel::load(kPanda, "panda_link0", "panda_leftfinger"); },
+                   {"joint 'panda_finger_joint1' is prismatic"});
+}
+
+TEST(RobotModel, MissingLimit) {
+  expect_bad_input([] { RobotModel::load(kData + "missing_limit.bad.urdf", "base", "l1"); },
+                   {"missing_limit.bad.urdf: ", "missing joint limit", "j_nolimit"});
+}
+
+TEST(RobotModel, ZeroVelocityLimit) {
+  expect_bad_input([] { RobotModel::load(kData + "zero_velocity.bad.urdf", "base", "l1"); },
+                   {"bad joint limit: joint 'j_slow'", "velocity limit > 0"});
+}
+
+TEST(RobotModel, UnboundedContinuousJoint) {
+  expect_bad_input([] { RobotModel::load(kData + "continuous_unbounded.bad.urdf", "base", "l1"); },
+                   {"bad joint limit: joint 'j_spin' (continuous)", "lower < upper"});
+}
+
+TEST(RobotModel, NoMovableJoint) {
+  expect_bad_input([] { RobotModel::load(kPanda, "panda_link8", "panda_grasptarget"); },
+                   {"no revolute joint between 'panda_link8' and 'panda_grasptarget'"});
+}
+
+TEST(LimitsProfile, PandaPublishedValues) {
+  const LimitsProfile p = LimitsProfile::load(kShare + "/robots/panda.limits");
+  const double acc[7] = {15, 7.5, 10, 12.5, 15, 20, 20};
+  const double jerk[7] = {7500, 3750, 5000, 6250, 7500, 10000, 10000};
+  ASSERT_EQ(p.ddq_max.size(), 7);
+  ASSERT_EQ(p.dddq_max.size(), 7);
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_EQ(p.ddq_max[i], acc[i]) << i;
+    EXPECT_EQ(p.dddq_max[i], jerk[i]) << i;
+  }
+  EXPECT_EQ(p.cart_speed_max, 1.7);
+  EXPECT_EQ(p.cart_accel_max, 13.0);
+  EXPECT_EQ(p.cart_rot_speed_max, 2.5);
+  EXPECT_EQ(p.base_link, "panda_link0");
+  EXPECT_EQ(p.tip_link, "panda_grasptarget");
+  // The profile's default chain loads.
+  EXPECT_EQ(RobotModel::load(kPanda, p.base_link, p.tip_link).dof(), p.ddq_max.size());
+}
+
+TEST(LimitsProfile, Errors) {
+  expect_bad_input([] { LimitsProfile::load(kData + "no_such.limits"); }, {"no_such.limits: ", "cannot open"});
+  expect_bad_input([] { LimitsProfile::load(kData + "unknown_key.bad.limits"); },
+                   {"unknown_key.bad.limits: line 4: ", "unknown key 'cartesian_sped_max'"});
+  expect_bad_input([] { LimitsProfile::load(kData + "bad_number.bad.limits"); },
+                   {"bad_number.bad.limits: line 3: ", "joint_jerk_max", "'6250x' is not a finite number"});
+  expect_bad_input([] { LimitsProfile::load(kData + "wrong_count.bad.limits"); },
+                   {"wrong_count.bad.limits: line 4: ", "6 values, but line 2 has 7"});
+  expect_bad_input([] { LimitsProfile::load(kData + "missing_equals.bad.limits"); },
+                   {"line 1: ", "expected 'key = value'"});
+  expect_bad_input([] { LimitsProfile::load(kData + "nonpositive.bad.limits"); }, {"line 1: ", "must be > 0"});
+}
+
+TEST(ShareDir, EnvironmentWinsElseSourceTree) {
+  const char* old = std::getenv("THROWKIT_SHARE");
+  const std::string saved = old ? old : "";
+  setenv("THROWKIT_SHARE", "/tmp/elsewhere", 1);
+  EXPECT_EQ(throwkit::share_dir(), "/tmp/elsewhere");
+  EXPECT_EQ(throwkit::default_robot_urdf(), "/tmp/elsewhere/robots/panda.urdf");
+  EXPECT_EQ(throwkit::default_limits_profile(), "/tmp/elsewhere/robots/panda.limits");
+  unsetenv("THROWKIT_SHARE");
+  // The test binary is in the build tree (no ../share/throwkit): the source share/ is used.
+  EXPECT_EQ(throwkit::share_dir(), kShare);
+  EXPECT_EQ(load_panda().dof(), RobotModel::load(throwkit::default_robot_urdf(), "panda_link0",
+                                                 "panda_grasptarget").dof());
+  if (old) setenv("THROWKIT_SHARE", saved.c_str(), 1);
+}
