@@ -32,6 +32,8 @@ class FullSpeedLp {
                double s_cap = std::numeric_limits<double>::infinity(), Eigen::VectorXd* dq_out = nullptr);
   //! Forget the previous basis (the next solve starts cold).
   void reset();
+  //! Simplex iterations (pivots + bound flips) of the last solve.
+  int last_iterations() const;
 
  private:
   struct Impl;
