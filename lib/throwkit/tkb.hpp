@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -49,15 +50,24 @@ struct ArrayInfo {
 //! Builds a file in memory, then writes it atomically.
 class Writer {
  public:
+  //! `kind`: 1-32 characters of [A-Z0-9_] (else internal_error).
   explicit Writer(std::string kind);
 
-  //! Adds or replaces a metadata entry. Keys: [A-Za-z0-9_.-]+; values: one line, no '\n'.
+  //! Adds or replaces a metadata entry. Keys: [A-Za-z0-9_.-]+ (else internal_error); values are
+  //! one line: any '\n' or '\r' in a value is stored as a space.
   void set_meta(const std::string& key, const std::string& value);
   void set_meta(const std::string& key, double value);  //!< formatted with %.17g
   void set_meta(const std::string& key, long value);
+  //! Any other integer type (int, size_t, ...), so set_meta("n", 3) is not ambiguous.
+  template <class I, std::enable_if_t<std::is_integral_v<I> && !std::is_same_v<I, bool> &&
+                                          !std::is_same_v<I, long>, int> = 0>
+  void set_meta(const std::string& key, I value) {
+    set_meta(key, std::to_string(value));
+  }
 
-  //! Copies `count` elements of `data` as array `name` with the given shape
-  //! (product must equal count). `columns`, when given, names the last axis.
+  //! Copies product(shape) elements of `data` as array `name` ([A-Za-z0-9_.-]+, unique) with the
+  //! given shape (dims >= 0; {} = scalar). `columns`, when given, names the last axis (one name per
+  //! entry, no ',' or line breaks). Violations are bugs in the caller: internal_error.
   template <class T>
   void add_array(const std::string& name, const T* data, std::vector<int64_t> shape,
                  std::vector<std::string> columns = {}) {
@@ -110,6 +120,8 @@ class File {
 
   const std::string& path() const;
   const std::string& kind() const;
+  uint64_t size() const;      //!< file length [bytes]
+  uint32_t checksum() const;  //!< stored (and verified) CRC-32C of everything before the trailer
   uint16_t major() const;
   uint16_t minor() const;
   const std::vector<std::pair<std::string, std::string>>& metadata() const;

@@ -1,0 +1,149 @@
+#!/usr/bin/env bash
+# tk-info / tk-dump command lines: header listing, CSV values re-derived from the formulas in
+# make_sample_tkb.cpp (exact %.17g round trip), .npy loaded by NumPy, one-line errors with their
+# exit status on missing / garbage / truncated files.  Usage: cli_tk_tools.sh BIN_DIR SHARE_DIR
+set -u
+bin=$1
+info=$bin/tk-info
+dump=$bin/tk-dump
+py=/usr/bin/python3   # Debian's python3 has numpy; the first python3 on PATH may not
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+"$bin/make_sample_tkb" "$tmp/s.tkb" || { echo "FAIL: make_sample_tkb"; exit 1; }
+"$bin/make_sample_tkb" "$tmp/h.tkb" --kind HEDGEHOG --rows 1000 || { echo "FAIL: make_sample_tkb"; exit 1; }
+
+# ---- tk-info ----------------------------------------------------------------------------
+"$info" "$tmp/s.tkb" >"$tmp/info" 2>"$tmp/err" || fail "tk-info good file: exit $?"
+[ ! -s "$tmp/err" ] || fail "tk-info good file wrote stderr: $(cat "$tmp/err")"
+for line in "file $tmp/s.tkb" "kind BRT" "version 1.0" "size $(stat -c %s "$tmp/s.tkb")" \
+            "meta tool=make_sample_tkb" "meta rows=5" "meta gravity=9.8100000000000005" \
+            "meta x-future-key=tolerated by readers" \
+            "array table f64 [5, 3] columns a,b,c" "array vec f32 [5]" "array idx i32 [5, 2]" \
+            "array wide i64 [3]" "array cube u8 [2, 3, 4]" "array scalar f64 []" \
+            "array empty f64 [0, 3] columns x,y,z"; do
+  grep -qxF "$line" "$tmp/info" || fail "tk-info lacks line '$line'"
+done
+grep -qE '^checksum crc32c 0x[0-9a-f]{8} ok$' "$tmp/info" || fail "tk-info checksum line: $(grep checksum "$tmp/info")"
+[ "$(grep -c '^array ' "$tmp/info")" -eq 7 ] || fail "tk-info array count"
+
+"$info" --help >"$tmp/help" 2>&1 || fail "tk-info --help exit $?"
+grep -q '^Usage: tk-info' "$tmp/help" || fail "tk-info --help text"
+"$info" --version | grep -q '^tk-info (throwkit ' || fail "tk-info --version"
+"$info" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "tk-info without FILE: want exit 2"
+"$info" --bogus "$tmp/s.tkb" >/dev/null 2>"$tmp/err"; [ $? -eq 2 ] || fail "tk-info --bogus: want exit 2"
+
+# Bad files: one line each on stderr, the good files still printed, exit 3 at the end.
+head -c 100 "$tmp/s.tkb" >"$tmp/trunc.bad.tkb"
+printf 'hello, not a tkb file\n' >"$tmp/garbage.bad.tkb"
+"$info" "$tmp/s.tkb" "$tmp/missing.tkb" "$tmp/garbage.bad.tkb" "$tmp/trunc.bad.tkb" "$tmp/h.tkb" \
+  >"$tmp/info" 2>"$tmp/err"
+st=$?
+[ $st -eq 3 ] || fail "tk-info with bad files: exit $st, want 3"
+[ "$(grep -c '^kind ' "$tmp/info")" -eq 2 ] || fail "tk-info did not print both good files"
+grep -qx 'kind HEDGEHOG' "$tmp/info" || fail "tk-info skipped the file after the bad ones"
+[ "$(wc -l <"$tmp/err")" -eq 3 ] || fail "tk-info stderr is not 3 lines: $(cat "$tmp/err")"
+grep -qxF "tk-info: $tmp/missing.tkb: cannot open: No such file or directory" "$tmp/err" || fail "missing: $(cat "$tmp/err")"
+grep -qxF "tk-info: $tmp/garbage.bad.tkb: not a throwkit file (no THROWKIT magic)" "$tmp/err" || fail "garbage: $(cat "$tmp/err")"
+grep -q "^tk-info: $tmp/trunc.bad.tkb: truncated" "$tmp/err" || fail "truncated: $(cat "$tmp/err")"
+"$info" - <"$tmp/s.tkb" | grep -qx 'file -' || fail "tk-info - (stdin)"
+"$info" - <"$tmp/s.tkb" | grep -qx 'array table f64 \[5, 3\] columns a,b,c' || fail "tk-info - arrays"
+
+# ---- tk-dump CSV --------------------------------------------------------------------------
+# check_csv ARRAY PYTHON-EXPR-OF-k HEADER: the CSV equals the formula, value by value, exactly.
+check_csv() {
+  local array=$1 expr=$2 header=$3
+  "$dump" "$tmp/s.tkb" "$array" >"$tmp/$array.csv" 2>"$tmp/err" || { fail "tk-dump $array: exit $?"; return; }
+  [ "$(head -n1 "$tmp/$array.csv")" = "$header" ] || fail "tk-dump $array header: $(head -n1 "$tmp/$array.csv")"
+  "$py" - "$tmp/$array.csv" "$expr" <<'EOF' || fail "tk-dump $array values"
+import sys
+import numpy as np
+path, expr = sys.argv[1], sys.argv[2]
+rows = open(path).read().split("\n")[1:-1]
+flat = [v for r in rows for v in r.split(",")]
+for k, text in enumerate(flat):
+    want = eval(expr, {"np": np, "k": k})
+    got = int(text) if isinstance(want, int) else float(text)
+    if got != want or repr(type(got)) != repr(type(want)):
+        sys.exit(f"value {k}: got {text!r}, want {want!r}")
+EOF
+}
+check_csv table '(-1.0 if k % 2 else 1.0) * ((k + 1) / 7.0)' 'a,b,c'
+check_csv vec 'float(np.float32((k + 1) / 3.0))' 'vec'
+check_csv idx '7 * k - 100' 'c0,c1'
+check_csv wide '[-2**63, 0, 2**63 - 1][k]' 'wide'
+check_csv cube '(11 * k) % 256' 'c0,c1,c2,c3'
+check_csv scalar '9.81' 'scalar'
+[ "$(wc -l <"$tmp/table.csv")" -eq 6 ] || fail "table.csv: want header + 5 rows"
+[ "$(sed -n 2p "$tmp/table.csv")" = "0.14285714285714285,-0.2857142857142857,0.42857142857142855" ] ||
+  fail "table row 1 text: $(sed -n 2p "$tmp/table.csv")"
+[ "$(wc -l <"$tmp/cube.csv")" -eq 7 ] || fail "cube.csv: want header + 6 rows of the last axis"
+[ "$(cat "$tmp/scalar.csv")" = "$(printf 'scalar\n9.8100000000000005')" ] || fail "scalar.csv: $(cat "$tmp/scalar.csv")"
+"$dump" "$tmp/s.tkb" empty >"$tmp/empty.csv" || fail "tk-dump empty"
+[ "$(cat "$tmp/empty.csv")" = "x,y,z" ] || fail "empty.csv: $(cat "$tmp/empty.csv")"
+"$dump" - table --csv <"$tmp/s.tkb" | cmp -s - "$tmp/table.csv" || fail "tk-dump from stdin differs"
+mkdir "$tmp/o"
+"$dump" "$tmp/s.tkb" table -o "$tmp/o/t.csv" || fail "tk-dump -o"
+cmp -s "$tmp/o/t.csv" "$tmp/table.csv" || fail "tk-dump -o content"
+[ "$(ls -A "$tmp/o")" = "t.csv" ] || fail "tk-dump -o left: $(ls -A "$tmp/o")"
+
+# ---- tk-dump .npy: NumPy loads it with the stored dtype, shape and values ---------------------
+for a in table vec idx wide cube scalar empty; do
+  "$dump" "$tmp/h.tkb" "$a" --npy -o "$tmp/o/$a.npy" || fail "tk-dump --npy $a: exit $?"
+done
+"$py" - "$tmp/o" <<'EOF' || fail "numpy check of .npy exports"
+import sys
+import numpy as np
+d = sys.argv[1]
+n = 1000
+def load(a):
+    return np.load(f"{d}/{a}.npy", allow_pickle=False)
+k = np.arange(3 * n)
+want = {
+    "table": (np.where(k % 2 == 1, -1.0, 1.0) * ((k + 1) / 7.0)).reshape(n, 3),
+    "vec": ((np.arange(n) + 1) / 3.0).astype(np.float32),
+    "idx": (7 * np.arange(2 * n) - 100).astype(np.int32).reshape(n, 2),
+    "wide": np.array([np.iinfo(np.int64).min, 0, np.iinfo(np.int64).max], dtype=np.int64),
+    "cube": ((11 * np.arange(24)) % 256).astype(np.uint8).reshape(2, 3, 4),
+    "scalar": np.array(9.81),
+    "empty": np.zeros((0, 3)),
+}
+for name, w in want.items():
+    got = load(name)
+    if got.dtype != w.dtype or got.shape != w.shape or not np.array_equal(got, w):
+        sys.exit(f"{name}: got {got.dtype} {got.shape}, want {w.dtype} {w.shape}")
+EOF
+"$dump" "$tmp/s.tkb" idx --npy -o - >"$tmp/o/stdout.npy" || fail "tk-dump --npy -o -"
+"$py" -c "import numpy as np,sys; a=np.load(sys.argv[1]); sys.exit(a.shape!=(5,2))" "$tmp/o/stdout.npy" ||
+  fail "npy on stdout"
+
+# ---- tk-dump errors: one stderr line "tk-dump: ...", exit status, nothing written ---------
+# dump_error STATUS PATTERN ARGS...
+dump_error() {
+  local want=$1 pattern=$2; shift 2
+  rm -rf "$tmp/e"; mkdir "$tmp/e"
+  (cd "$tmp/e" && "$dump" "$@" >"$tmp/stdout" 2>"$tmp/err")
+  local got=$?
+  [ $got -eq "$want" ] || fail "tk-dump $*: exit $got, want $want ($(cat "$tmp/err"))"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] || fail "tk-dump $*: stderr not one line: $(cat "$tmp/err")"
+  grep -q "^tk-dump: $pattern" "$tmp/err" || fail "tk-dump $*: message '$(cat "$tmp/err")' lacks '$pattern'"
+  [ -z "$(ls -A "$tmp/e")" ] || fail "tk-dump $*: left $(ls -A "$tmp/e")"
+  [ ! -s "$tmp/stdout" ] || fail "tk-dump $*: wrote to stdout"
+}
+dump_error 3 "$tmp/missing.tkb: cannot open" "$tmp/missing.tkb" table
+dump_error 3 "$tmp/garbage.bad.tkb: not a throwkit file" "$tmp/garbage.bad.tkb" table
+dump_error 3 "$tmp/trunc.bad.tkb: truncated" "$tmp/trunc.bad.tkb" table
+dump_error 3 "$tmp/s.tkb: missing array 'nope'" "$tmp/s.tkb" nope -o out.csv
+dump_error 3 "$tmp/trunc.bad.tkb: truncated" "$tmp/trunc.bad.tkb" table --npy -o out.npy
+dump_error 2 "need FILE and ARRAY" "$tmp/s.tkb"
+dump_error 2 "--npy needs -o" "$tmp/s.tkb" table --npy
+dump_error 2 "--csv and --npy" "$tmp/s.tkb" table --npy --csv -o x
+dump_error 2 "unknown option" "$tmp/s.tkb" table --bogus
+dump_error 4 "$tmp/e/no/dir/t.csv: cannot create" "$tmp/s.tkb" table -o "$tmp/e/no/dir/t.csv"
+"$dump" --help | grep -q '^Usage: tk-dump' || fail "tk-dump --help"
+"$dump" --version | grep -q '^tk-dump (throwkit ' || fail "tk-dump --version"
+
+[ $fails -eq 0 ] && echo "cli_tk_tools: all checks passed"
+exit $((fails > 0))

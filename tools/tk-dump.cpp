@@ -1,0 +1,162 @@
+// tk-dump: export one array of a .tkb file as CSV (default) or as a NumPy .npy file.
+#include <getopt.h>
+
+#include <cinttypes>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "throwkit/atomic_file.hpp"
+#include "throwkit/cli.hpp"
+#include "throwkit/error.hpp"
+#include "throwkit/npy.hpp"
+#include "throwkit/tkb.hpp"
+
+namespace {
+
+using throwkit::usage_error;
+namespace cli = throwkit::cli;
+namespace tkb = throwkit::tkb;
+
+void usage(std::FILE* out) {
+  std::fputs(
+      "Usage: tk-dump [options] FILE ARRAY\n"
+      "Export array ARRAY of the .tkb file FILE ('-' = standard input).\n"
+      "CSV: a header line, then one row per line: a 2-D array row by row; a 1-D array one value\n"
+      "per line (one row if it has column names); a scalar one line; higher ranks flattened to\n"
+      "rows of the last axis. The header is the stored column names, else ARRAY (1-D, scalar)\n"
+      "or c0,c1,... Floats are printed with %.17g, so they read back bit for bit.\n"
+      "\n"
+      "      --csv           write CSV [default]\n"
+      "      --npy           write a NumPy .npy file (format 1.0, little-endian, C order);\n"
+      "                      needs -o\n"
+      "  -o, --output FILE   output file, written atomically; '-' = stdout [- for CSV]\n"
+      "  -h, --help          this help\n"
+      "  -V, --version       print the version\n"
+      "\n"
+      "Exit status: 0 written; 2 bad command line; 3 FILE missing, invalid or without ARRAY;\n"
+      "4 write failure (nothing is left under the output name).\n"
+      "\n"
+      "Examples:\n"
+      "  tk-dump brt.tkb states | head\n"
+      "  tk-dump brt.tkb states --npy -o states.npy\n",
+      out);
+}
+
+// Buffers CSV text and hands it to the sink in large pieces.
+class CsvOut {
+ public:
+  explicit CsvOut(const throwkit::ByteSink& sink) : sink_(sink) { buf_.reserve(kFlush + 256); }
+  void text(const char* s, size_t n) {
+    buf_.append(s, n);
+    if (buf_.size() >= kFlush) flush();
+  }
+  void text(const std::string& s) { text(s.data(), s.size()); }
+  void flush() {
+    sink_(reinterpret_cast<const uint8_t*>(buf_.data()), buf_.size());
+    buf_.clear();
+  }
+
+ private:
+  static constexpr size_t kFlush = size_t(1) << 20;
+  const throwkit::ByteSink& sink_;
+  std::string buf_;
+};
+
+// Formats element i of a payload of the given dtype; returns the length written to buf.
+int format_value(char* buf, size_t size, tkb::DType t, const uint8_t* p, int64_t i) {
+  switch (t) {
+    case tkb::DType::f64: {
+      double v;
+      std::memcpy(&v, p + 8 * i, 8);
+      return std::snprintf(buf, size, "%.17g", v);
+    }
+    case tkb::DType::f32: {
+      float v;
+      std::memcpy(&v, p + 4 * i, 4);
+      return std::snprintf(buf, size, "%.17g", static_cast<double>(v));
+    }
+    case tkb::DType::i32: {
+      int32_t v;
+      std::memcpy(&v, p + 4 * i, 4);
+      return std::snprintf(buf, size, "%" PRId32, v);
+    }
+    case tkb::DType::i64: {
+      int64_t v;
+      std::memcpy(&v, p + 8 * i, 8);
+      return std::snprintf(buf, size, "%" PRId64, v);
+    }
+    case tkb::DType::u8: return std::snprintf(buf, size, "%u", static_cast<unsigned>(p[i]));
+  }
+  return 0;
+}
+
+void write_csv(const tkb::File& f, const tkb::ArrayInfo& a, const throwkit::ByteSink& sink) {
+  CsvOut out(sink);
+  const int64_t n = a.elements();
+  int64_t row_len = 1;  // values per line
+  std::string header;
+  if (!a.columns.empty()) {
+    row_len = static_cast<int64_t>(a.columns.size());
+    for (const auto& c : a.columns) header += (header.empty() ? "" : ",") + c;
+  } else if (a.shape.size() <= 1) {
+    header = a.name;
+  } else {
+    row_len = a.shape.back();
+    for (int64_t j = 0; j < row_len; ++j) header += (j ? ",c" : "c") + std::to_string(j);
+  }
+  out.text(header + "\n");
+  const uint8_t* p = f.payload(a);
+  char buf[64];
+  if (row_len > 0) {
+    for (int64_t i = 0; i < n; ++i) {
+      int len = format_value(buf, sizeof buf - 1, a.dtype, p, i);
+      buf[len] = (i + 1) % row_len == 0 ? '\n' : ',';
+      out.text(buf, static_cast<size_t>(len) + 1);
+    }
+  }
+  out.flush();
+}
+
+int body(int argc, char** argv) {
+  enum { kCsv = 1000, kNpy };
+  static const option longopts[] = {{"csv", no_argument, nullptr, kCsv},
+                                    {"npy", no_argument, nullptr, kNpy},
+                                    {"output", required_argument, nullptr, 'o'},
+                                    {"help", no_argument, nullptr, 'h'},
+                                    {"version", no_argument, nullptr, 'V'},
+                                    {nullptr, 0, nullptr, 0}};
+  bool npy = false, csv = false;
+  std::string output;
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, ":o:hV", longopts, nullptr)) != -1) {
+    switch (c) {
+      case kCsv: csv = true; break;
+      case kNpy: npy = true; break;
+      case 'o': output = optarg; break;
+      case 'h': usage(stdout); return 0;
+      case 'V': std::printf("tk-dump (%s)\n", cli::version()); return 0;
+      case ':': throw usage_error(std::string("option '") + argv[optind - 1] + "' needs a value");
+      default: throw usage_error(std::string("unknown option '") + argv[optind - 1] + "' (see tk-dump --help)");
+    }
+  }
+  if (csv && npy) throw usage_error("--csv and --npy exclude each other");
+  if (argc - optind != 2) throw usage_error("need FILE and ARRAY (see tk-dump --help)");
+  if (npy && output.empty()) throw usage_error("--npy needs -o FILE ('-o -' for stdout)");
+  if (output.empty()) output = "-";
+  const std::string file = argv[optind], name = argv[optind + 1];
+
+  const tkb::File f = tkb::File::open(file);
+  // require() of a missing array throws the shared "missing array" message.
+  const tkb::ArrayInfo& a = f.find(name) ? *f.find(name) : f.require(name, tkb::DType::f64);
+  if (npy)
+    throwkit::npy::write(output, a.dtype, a.shape, f.payload(a));
+  else
+    throwkit::write_file_atomic(output, [&](const throwkit::ByteSink& sink) { write_csv(f, a, sink); });
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return throwkit::cli::run_tool("tk-dump", argc, argv, body); }
