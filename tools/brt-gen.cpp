@@ -1,0 +1,153 @@
+// brt-gen: backward reachable tube of a planar point mass (report §1.1) into a BRT .tkb file.
+#include <getopt.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "throwkit/brt.hpp"
+#include "throwkit/cli.hpp"
+#include "throwkit/error.hpp"
+
+namespace {
+
+using throwkit::usage_error;
+namespace brt = throwkit::brt;
+namespace cli = throwkit::cli;
+
+void usage(std::FILE* out) {
+  std::fputs(
+      "Usage: brt-gen -o FILE [options]\n"
+      "Backward reachable tube: for every landing velocity on the grid, fly a point mass\n"
+      "backward from a landing at the origin and store the states every DT seconds as rows\n"
+      "dist, dz, v_r, v_z, flight_time, land_vr, land_vz (array 'states' of a BRT .tkb file).\n"
+      "\n"
+      "  -o, --output FILE        output .tkb file, '-' = stdout (required)\n"
+      "      --land-vr GRID       landing horizontal speeds START:STEP:STOP [m/s], > 0\n"
+      "                           [0.2:0.05:1.95]\n"
+      "      --land-vz GRID       landing vertical speeds START:STEP:STOP [m/s], < 0\n"
+      "                           [-5:0.05:-2.05]\n"
+      "      --horizon T          longest flight time [s] [2.0]\n"
+      "      --dt DT              flight-time sampling; stores t = DT, 2 DT, ... <= T [s] [0.04]\n"
+      "      --gravity G          gravitational acceleration [m/s^2] [9.81]\n"
+      "      --drag K             quadratic air drag a = -g z - K|v|v [1/m]; 0 = gravity only,\n"
+      "                           exact closed form; > 0 = adaptive RK4 [0]\n"
+      "      --dz-range MIN:MAX   keep states with dz = z_release - z_landing in [MIN, MAX] [m]\n"
+      "                           [no filter]\n"
+      "      --pitch-range MIN:MAX  keep pitch atan2(v_z, v_r) in [MIN, MAX]; radians, or with\n"
+      "                           a 'deg' suffix (e.g. 0:60deg) [no filter]\n"
+      "      --vmax V             keep release speeds hypot(v_r, v_z) <= V [m/s] [no filter]\n"
+      "      --max-memory SIZE    refuse grids needing more memory; bytes or K/M/G suffix [4G]\n"
+      "  -q, --quiet              no summary line on stderr\n"
+      "  -h, --help               this help\n"
+      "  -V, --version            print the version\n"
+      "\n"
+      "Exit status: 0 written; 1 no state passes the filters (nothing written); 2 bad command\n"
+      "line (unknown option, malformed number or grid, step <= 0, STOP < START, nan, a value out\n"
+      "of its range such as --horizon <= 0 or --drag < 0, grid above --max-memory; nothing\n"
+      "written); 4 write failure.\n"
+      "\n"
+      "Example:\n"
+      "  brt-gen -o brt.tkb --vmax 2.0 --pitch-range 0:75deg && tk-info brt.tkb\n",
+      out);
+}
+
+// "MIN:MAX"; a trailing "deg" on the whole text (angle only) applies to both, or per part.
+brt::Interval parse_interval(const std::string& opt, const std::string& text, bool angle) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
+    throw usage_error(opt + ": '" + text + "' is not MIN:MAX");
+  const bool all_deg = angle && text.size() >= 3 && text.compare(text.size() - 3, 3, "deg") == 0;
+  const auto part = [&](std::string s) {
+    if (!angle) return cli::parse_double(opt, s);
+    if (all_deg && (s.size() < 3 || s.compare(s.size() - 3, 3, "deg") != 0)) s += "deg";
+    return cli::parse_angle(opt, s);
+  };
+  brt::Interval i{part(text.substr(0, colon)), part(text.substr(colon + 1))};
+  if (i.max < i.min) throw usage_error(opt + ": MAX is below MIN in '" + text + "'");
+  return i;
+}
+
+// Bytes with an optional binary K/M/G/T suffix ("4G" = 4 * 2^30).
+uint64_t parse_size(const std::string& opt, const std::string& text) {
+  std::string number = text;
+  double scale = 1;
+  if (!number.empty()) {
+    const char s = number.back();
+    const std::string suffixes = "KMGT";
+    const auto pos = suffixes.find(static_cast<char>(s & ~0x20));
+    if (pos != std::string::npos) {
+      scale = std::ldexp(1.0, 10 * static_cast<int>(pos + 1));
+      number.pop_back();
+    }
+  }
+  const double v = cli::parse_double(opt, number) * scale;
+  if (!(v >= 1) || v > 1.8e19)
+    throw usage_error(opt + ": '" + text + "' is not a size of at least 1 byte");
+  return static_cast<uint64_t>(v);
+}
+
+int body(int argc, char** argv) {
+  enum { kLandVr = 1000, kLandVz, kHorizon, kDt, kGravity, kDrag, kDz, kPitch, kVmax, kMem };
+  static const option longopts[] = {
+      {"output", required_argument, nullptr, 'o'},  {"land-vr", required_argument, nullptr, kLandVr},
+      {"land-vz", required_argument, nullptr, kLandVz}, {"horizon", required_argument, nullptr, kHorizon},
+      {"dt", required_argument, nullptr, kDt},      {"gravity", required_argument, nullptr, kGravity},
+      {"drag", required_argument, nullptr, kDrag},  {"dz-range", required_argument, nullptr, kDz},
+      {"pitch-range", required_argument, nullptr, kPitch},
+      {"vmax", required_argument, nullptr, kVmax},  {"max-memory", required_argument, nullptr, kMem},
+      {"quiet", no_argument, nullptr, 'q'},         {"help", no_argument, nullptr, 'h'},
+      {"version", no_argument, nullptr, 'V'},       {nullptr, 0, nullptr, 0}};
+
+  brt::Params p;
+  std::string output;
+  bool quiet = false;
+  opterr = 0;  // our own one-line messages
+  int c;
+  while ((c = getopt_long(argc, argv, ":o:qhV", longopts, nullptr)) != -1) {
+    const std::string arg = optarg ? optarg : "";
+    switch (c) {
+      case 'o': output = arg; break;
+      case kLandVr: p.land_vr = cli::parse_range("--land-vr", arg); break;
+      case kLandVz: p.land_vz = cli::parse_range("--land-vz", arg); break;
+      case kHorizon: p.horizon = cli::parse_double("--horizon", arg); break;
+      case kDt: p.dt = cli::parse_double("--dt", arg); break;
+      case kGravity: p.gravity = cli::parse_double("--gravity", arg); break;
+      case kDrag: p.drag = cli::parse_double("--drag", arg); break;
+      case kDz: p.dz_range = parse_interval("--dz-range", arg, false); break;
+      case kPitch: p.pitch_range = parse_interval("--pitch-range", arg, true); break;
+      case kVmax: p.vmax = cli::parse_double("--vmax", arg); break;
+      case kMem: p.max_memory = parse_size("--max-memory", arg); break;
+      case 'q': quiet = true; break;
+      case 'h': usage(stdout); return 0;
+      case 'V': std::printf("brt-gen (%s)\n", cli::version()); return 0;
+      case ':': throw usage_error(std::string("option '") + argv[optind - 1] + "' needs a value");
+      default: throw usage_error(std::string("unknown option '") + argv[optind - 1] +
+                                 "' (see brt-gen --help)");
+    }
+  }
+  if (optind < argc) throw usage_error(std::string("unexpected argument '") + argv[optind] + "'");
+  if (output.empty()) throw usage_error("missing -o FILE (see brt-gen --help)");
+
+  const brt::Result r = brt::generate(p);  // validates and checks memory before any work
+  if (r.rows == 0) {
+    std::fprintf(stderr, "brt-gen: no state passes the filters (%ld generated); nothing written\n",
+                 r.generated);
+    return static_cast<int>(throwkit::Exit::no_solution);
+  }
+  brt::make_writer(p, r, cli::command_line(argc, argv)).write(output);
+  if (!quiet) {
+    std::fprintf(stderr, "brt-gen: %ld states of %ld (%ld landing velocities x %ld samples, %s",
+                 r.rows, r.generated, r.landings, r.samples,
+                 p.drag > 0 ? "drag, RK4" : "gravity only, closed form");
+    if (r.truncated) std::fprintf(stderr, ", %ld trajectories cut at blow-up", r.truncated);
+    std::fprintf(stderr, ") -> %s\n", output == "-" ? "stdout" : output.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return throwkit::cli::run_tool("brt-gen", argc, argv, body); }
