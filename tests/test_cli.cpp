@@ -65,3 +65,38 @@ TEST(Cli, ListsAndIntegers) {
   EXPECT_EQ(code_of([] { cli::parse_int("--n", "11", 1, 10); }), Exit::usage);
   EXPECT_EQ(code_of([] { cli::parse_int("--n", "3x", 1, 10); }), Exit::usage);
 }
+
+TEST(Cli, DegOnEveryPartIsNotAppliedTwice) {
+  auto r = cli::parse_range("--phi", "-90deg:15deg:90deg", true);
+  EXPECT_NEAR(r.start, -M_PI / 2, 1e-15);
+  EXPECT_NEAR(r.step, M_PI / 12, 1e-15);
+  EXPECT_NEAR(r.stop, M_PI / 2, 1e-15);
+  auto mixed = cli::parse_range("--phi", "-90:15deg:90deg", true);  // trailing deg covers -90 too
+  EXPECT_NEAR(mixed.start, -M_PI / 2, 1e-15);
+  auto rad = cli::parse_range("--phi", "0:0.1:1", true);
+  EXPECT_DOUBLE_EQ(rad.stop, 1.0);
+}
+
+TEST(Cli, Intervals) {
+  auto [lo, hi] = cli::parse_interval("--pitch-range", "0:60deg", true);
+  EXPECT_DOUBLE_EQ(lo, 0.0);
+  EXPECT_NEAR(hi, M_PI / 3, 1e-15);
+  auto [a, b] = cli::parse_interval("--dz-range", "-1:2.5");
+  EXPECT_DOUBLE_EQ(a, -1.0);
+  EXPECT_DOUBLE_EQ(b, 2.5);
+  EXPECT_EQ(code_of([] { cli::parse_interval("--dz-range", "2:1"); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_interval("--dz-range", "1"); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_interval("--dz-range", "1:2:3"); }), Exit::usage);
+}
+
+TEST(Cli, Sizes) {
+  EXPECT_EQ(cli::parse_size("--max-memory", "4G"), 4ull << 30);
+  EXPECT_EQ(cli::parse_size("--max-memory", "512k"), 512ull << 10);
+  EXPECT_EQ(cli::parse_size("--max-memory", "1000"), 1000ull);
+  EXPECT_EQ(code_of([] { cli::parse_size("--max-memory", "0"); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_size("--max-memory", "-1G"); }), Exit::usage);
+  EXPECT_EQ(code_of([] { cli::parse_size("--max-memory", "4X"); }), Exit::usage);
+  EXPECT_EQ(cli::human_bytes(1536.0 * 1024 * 1024), "1.5 GiB");
+  EXPECT_EQ(cli::human_bytes(100), "100 B");
+  EXPECT_EQ(cli::format_double(0.1), "0.10000000000000001");
+}

@@ -54,39 +54,9 @@ void usage(std::FILE* out) {
       out);
 }
 
-// "MIN:MAX"; a trailing "deg" on the whole text (angle only) applies to both, or per part.
 brt::Interval parse_interval(const std::string& opt, const std::string& text, bool angle) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos)
-    throw usage_error(opt + ": '" + text + "' is not MIN:MAX");
-  const bool all_deg = angle && text.size() >= 3 && text.compare(text.size() - 3, 3, "deg") == 0;
-  const auto part = [&](std::string s) {
-    if (!angle) return cli::parse_double(opt, s);
-    if (all_deg && (s.size() < 3 || s.compare(s.size() - 3, 3, "deg") != 0)) s += "deg";
-    return cli::parse_angle(opt, s);
-  };
-  brt::Interval i{part(text.substr(0, colon)), part(text.substr(colon + 1))};
-  if (i.max < i.min) throw usage_error(opt + ": MAX is below MIN in '" + text + "'");
-  return i;
-}
-
-// Bytes with an optional binary K/M/G/T suffix ("4G" = 4 * 2^30).
-uint64_t parse_size(const std::string& opt, const std::string& text) {
-  std::string number = text;
-  double scale = 1;
-  if (!number.empty()) {
-    const char s = number.back();
-    const std::string suffixes = "KMGT";
-    const auto pos = suffixes.find(static_cast<char>(s & ~0x20));
-    if (pos != std::string::npos) {
-      scale = std::ldexp(1.0, 10 * static_cast<int>(pos + 1));
-      number.pop_back();
-    }
-  }
-  const double v = cli::parse_double(opt, number) * scale;
-  if (!(v >= 1) || v > 1.8e19)
-    throw usage_error(opt + ": '" + text + "' is not a size of at least 1 byte");
-  return static_cast<uint64_t>(v);
+  const auto [lo, hi] = cli::parse_interval(opt, text, angle);
+  return brt::Interval{lo, hi};
 }
 
 int body(int argc, char** argv) {
@@ -119,7 +89,7 @@ int body(int argc, char** argv) {
       case kDz: p.dz_range = parse_interval("--dz-range", arg, false); break;
       case kPitch: p.pitch_range = parse_interval("--pitch-range", arg, true); break;
       case kVmax: p.vmax = cli::parse_double("--vmax", arg); break;
-      case kMem: p.max_memory = parse_size("--max-memory", arg); break;
+      case kMem: p.max_memory = cli::parse_size("--max-memory", arg); break;
       case 'q': quiet = true; break;
       case 'h': usage(stdout); return 0;
       case 'V': std::printf("brt-gen (%s)\n", cli::version()); return 0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "throwkit/cli.hpp"
 #include "throwkit/error.hpp"
 #include "throwkit/flight.hpp"
 
@@ -17,24 +18,8 @@ constexpr double kMaxSpeed = 1000.0;
 constexpr double kBytesPerState = kColumns * sizeof(double);
 constexpr double kCopies = 3.0;  // generation buffer, writer payload, serialised image
 
-std::string fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string human_bytes(double b) {
-  char buf[48];
-  if (b >= 1024.0 * 1024 * 1024)
-    std::snprintf(buf, sizeof buf, "%.1f GiB", b / (1024.0 * 1024 * 1024));
-  else if (b >= 1024.0 * 1024)
-    std::snprintf(buf, sizeof buf, "%.1f MiB", b / (1024.0 * 1024));
-  else if (b >= 1024.0)
-    std::snprintf(buf, sizeof buf, "%.1f KiB", b / 1024.0);
-  else
-    std::snprintf(buf, sizeof buf, "%.0f B", b);
-  return buf;
-}
+using cli::format_double;
+using cli::human_bytes;
 
 void check_range(const char* opt, const cli::Range& r) {
   const std::string o = opt;
@@ -47,7 +32,7 @@ void check_range(const char* opt, const cli::Range& r) {
 
 void check_positive(const char* opt, double v) {
   if (!std::isfinite(v) || !(v > 0))
-    throw usage_error(std::string(opt) + ": must be a finite number > 0, got " + fmt(v));
+    throw usage_error(std::string(opt) + ": must be a finite number > 0, got " + format_double(v));
 }
 
 void check_interval(const char* opt, const std::optional<Interval>& i) {
@@ -69,7 +54,7 @@ bool keep(const Params& p, const flight::State& x) {
 void push_row(Result& r, const flight::State& x, double t, double vr0, double vz0) {
   // Forward flight never reverses v_r (dv_r/dt = −K|v| v_r), so landing with v_r > 0 means
   // every earlier state has v_r > 0; anything else is a bug.
-  if (!(x[2] > 0.0)) throw internal_error("BRT state with v_r <= 0 (land_vr " + fmt(vr0) + ")");
+  if (!(x[2] > 0.0)) throw internal_error("BRT state with v_r <= 0 (land_vr " + format_double(vr0) + ")");
   const double row[kColumns] = {-x[0], x[1], x[2], x[3], t, vr0, vz0};
   r.states.insert(r.states.end(), row, row + kColumns);
   ++r.rows;
@@ -83,14 +68,14 @@ const std::vector<std::string>& column_names() {
   return names;
 }
 
-std::string Interval::to_string() const { return fmt(min) + ":" + fmt(max); }
+std::string Interval::to_string() const { return format_double(min) + ":" + format_double(max); }
 
 void validate(const Params& p) {
   check_range("--land-vr", p.land_vr);
   check_range("--land-vz", p.land_vz);
   if (!(p.land_vr.start > 0))
     throw usage_error("--land-vr: landing horizontal speeds must be > 0, got START " +
-                      fmt(p.land_vr.start));
+                      format_double(p.land_vr.start));
   // The grid's largest point (not STOP, which may lie off the grid) must be below 0.
   const double vz_last =
       p.land_vz.start + static_cast<double>(p.land_vz.count() - 1) * p.land_vz.step;
@@ -100,10 +85,10 @@ void validate(const Params& p) {
   check_positive("--horizon", p.horizon);
   check_positive("--dt", p.dt);
   if (p.dt > p.horizon * (1 + 1e-9))
-    throw usage_error("--dt: " + fmt(p.dt) + " s is longer than --horizon " + fmt(p.horizon) + " s");
+    throw usage_error("--dt: " + format_double(p.dt) + " s is longer than --horizon " + format_double(p.horizon) + " s");
   check_positive("--gravity", p.gravity);
   if (!std::isfinite(p.drag) || p.drag < 0)
-    throw usage_error("--drag: must be a finite number >= 0, got " + fmt(p.drag));
+    throw usage_error("--drag: must be a finite number >= 0, got " + format_double(p.drag));
   check_interval("--dz-range", p.dz_range);
   check_interval("--pitch-range", p.pitch_range);
   if (p.vmax) check_positive("--vmax", *p.vmax);
@@ -196,8 +181,8 @@ tkb::Writer make_writer(const Params& p, const Result& r, const std::string& com
   w.set_meta("horizon", p.horizon);
   w.set_meta("dt", p.dt);
   w.set_meta("time_samples", r.samples);
-  w.set_meta("flight_time_grid", fmt(p.dt) + ":" + fmt(p.dt) + ":" +
-                                     fmt(static_cast<double>(r.samples) * p.dt));
+  w.set_meta("flight_time_grid", format_double(p.dt) + ":" + format_double(p.dt) + ":" +
+                                     format_double(static_cast<double>(r.samples) * p.dt));
   w.set_meta("gravity", p.gravity);
   w.set_meta("drag", p.drag);
   w.set_meta("dynamics", std::string(p.drag > 0 ? "gravity+quadratic-drag" : "gravity"));
@@ -215,7 +200,7 @@ tkb::Writer make_writer(const Params& p, const Result& r, const std::string& com
   }
   w.set_meta("dz_range", p.dz_range ? p.dz_range->to_string() : std::string("none"));
   w.set_meta("pitch_range", p.pitch_range ? p.pitch_range->to_string() : std::string("none"));
-  w.set_meta("vmax", p.vmax ? fmt(*p.vmax) : std::string("none"));
+  w.set_meta("vmax", p.vmax ? format_double(*p.vmax) : std::string("none"));
   w.set_meta("landings", r.landings);
   w.set_meta("states_generated", r.generated);
   w.set_meta("states", r.rows);

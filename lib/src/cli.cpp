@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <climits>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -98,17 +99,28 @@ std::string Range::to_string() const {
   return buf;
 }
 
-Range parse_range(const std::string& opt, const std::string& text, bool angle) {
+// Parses the ':'-separated parts of TEXT; for angles a trailing "deg" on the whole text applies
+// to every part that carries no "deg" of its own.
+static std::vector<double> parse_parts(const std::string& opt, const std::string& text, bool angle) {
   bool all_deg = false;
   std::string body = angle ? strip_deg(text, &all_deg) : text;
-  auto parts = split(body, ':');
-  if (parts.size() != 1 && parts.size() != 3)
-    throw usage_error(opt + ": '" + text + "' is not START:STEP:STOP");
   std::vector<double> v;
-  for (const auto& part : parts) {
-    double x = angle ? parse_angle(opt, part) : parse_double(opt, part);
-    v.push_back(all_deg ? x * kDegToRad : x);
+  for (auto part : split(body, ':')) {
+    if (!angle) {
+      v.push_back(parse_double(opt, part));
+      continue;
+    }
+    bool own_deg = false;
+    std::string number = strip_deg(part, &own_deg);
+    double x = parse_double(opt, number);
+    v.push_back(own_deg || all_deg ? x * kDegToRad : x);
   }
+  return v;
+}
+
+Range parse_range(const std::string& opt, const std::string& text, bool angle) {
+  std::vector<double> v = parse_parts(opt, text, angle);
+  if (v.size() != 1 && v.size() != 3) throw usage_error(opt + ": '" + text + "' is not START:STEP:STOP");
   Range r;
   if (v.size() == 1) {
     r.start = r.stop = v[0];
@@ -121,6 +133,48 @@ Range parse_range(const std::string& opt, const std::string& text, bool angle) {
   if (r.stop < r.start) throw usage_error(opt + ": STOP is below START in '" + text + "'");
   if (r.count() > 100000000L) throw usage_error(opt + ": '" + text + "' has too many points");
   return r;
+}
+
+std::pair<double, double> parse_interval(const std::string& opt, const std::string& text, bool angle) {
+  std::vector<double> v = parse_parts(opt, text, angle);
+  if (v.size() != 2) throw usage_error(opt + ": '" + text + "' is not MIN:MAX");
+  if (v[1] < v[0]) throw usage_error(opt + ": MAX is below MIN in '" + text + "'");
+  return {v[0], v[1]};
+}
+
+uint64_t parse_size(const std::string& opt, const std::string& text) {
+  std::string number = text;
+  double scale = 1;
+  if (!number.empty()) {
+    const auto pos = std::string("KMGT").find(static_cast<char>(std::toupper(number.back())));
+    if (pos != std::string::npos) {
+      scale = std::ldexp(1.0, 10 * static_cast<int>(pos + 1));
+      number.pop_back();
+    }
+  }
+  const double v = parse_double(opt, number) * scale;
+  if (!(v >= 1) || v > 1.8e19) throw usage_error(opt + ": '" + text + "' is not a size of at least 1 byte");
+  return static_cast<uint64_t>(v);
+}
+
+std::string human_bytes(double bytes) {
+  char buf[48];
+  const double kib = 1024.0, mib = kib * 1024, gib = mib * 1024;
+  if (bytes >= gib)
+    std::snprintf(buf, sizeof buf, "%.1f GiB", bytes / gib);
+  else if (bytes >= mib)
+    std::snprintf(buf, sizeof buf, "%.1f MiB", bytes / mib);
+  else if (bytes >= kib)
+    std::snprintf(buf, sizeof buf, "%.1f KiB", bytes / kib);
+  else
+    std::snprintf(buf, sizeof buf, "%.0f B", bytes);
+  return buf;
+}
+
+std::string format_double(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
 }
 
 std::string command_line(int argc, char** argv) {

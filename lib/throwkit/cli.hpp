@@ -2,8 +2,10 @@
 // lists, and the wrapper that maps throwkit::Error to a one-line message and exit status.
 #pragma once
 
+#include <cstdint>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace throwkit::cli {
@@ -30,6 +32,17 @@ struct Range {
 //! Parses START:STEP:STOP (each may carry "deg" when angle is true, e.g. "-90:15:90deg" where
 //! a trailing "deg" applies to all three). Errors: step <= 0, stop < start, non-finite values.
 Range parse_range(const std::string& opt, const std::string& text, bool angle = false);
+
+//! Closed interval MIN:MAX (MIN <= MAX). With angle, "deg" may follow each part or the whole
+//! text (then it applies to the parts without a unit of their own).
+std::pair<double, double> parse_interval(const std::string& opt, const std::string& text, bool angle = false);
+
+//! Bytes with an optional binary suffix K, M, G or T ("4G" = 4 * 2^30); at least 1 byte.
+uint64_t parse_size(const std::string& opt, const std::string& text);
+//! "1.5 GiB", "12.0 MiB", "512 B": a byte count for messages.
+std::string human_bytes(double bytes);
+//! %.17g: the shortest text that reads back as the same double, used for CSV and metadata.
+std::string format_double(double v);
 
 //! Joins argv with spaces (for the `command` metadata key).
 std::string command_line(int argc, char** argv);
