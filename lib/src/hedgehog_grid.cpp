@@ -1,0 +1,47 @@
+#include "throwkit/hedgehog_grid.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace throwkit {
+
+const char* kind_name(HedgehogKind k) { return k == HedgehogKind::fixed ? "fixed" : "mobile"; }
+const char* binning_name(Binning b) { return b == Binning::nearest ? "nearest" : "tolerance"; }
+
+std::string GridAxis::to_string() const {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%.17g:%.17g:%.17g", start, step, value(count - 1));
+  return buf;
+}
+
+std::pair<int64_t, int64_t> bin_axis(const GridAxis& axis, double x, Binning bin, double tol) {
+  const int64_t n = axis.count;
+  if (!std::isfinite(x) || n < 1) return {1, 0};
+  if (bin == Binning::nearest) {
+    if (n == 1 || axis.step <= 0) return {0, 0};
+    const double f = std::round((x - axis.start) / axis.step);
+    if (f < 0 || f > static_cast<double>(n - 1)) return {1, 0};
+    const int64_t i = static_cast<int64_t>(f);
+    if (std::abs(x - axis.value(i)) > 0.5 * axis.step) return {1, 0};
+    return {i, i};
+  }
+  // Tolerance: candidate range from the arithmetic, then the exact strict test on each end.
+  if (n == 1 || axis.step <= 0) return std::abs(x - axis.start) < tol ? std::pair<int64_t, int64_t>{0, 0}
+                                                                       : std::pair<int64_t, int64_t>{1, 0};
+  const double last = static_cast<double>(n - 1);
+  int64_t lo = static_cast<int64_t>(std::min(std::max(0.0, std::floor((x - tol - axis.start) / axis.step)), last + 1));
+  int64_t hi = static_cast<int64_t>(std::max(std::min(last, std::ceil((x + tol - axis.start) / axis.step)), -1.0));
+  while (lo <= hi && !(std::abs(x - axis.value(lo)) < tol)) ++lo;
+  while (hi >= lo && !(std::abs(x - axis.value(hi)) < tol)) --hi;
+  return {lo, hi};
+}
+
+bool HedgehogGrid::operator==(const HedgehogGrid& o) const {
+  auto same = [](const GridAxis& a, const GridAxis& b) {
+    return a.start == b.start && a.step == b.step && a.count == b.count;
+  };
+  return kind == o.kind && (kind == HedgehogKind::mobile || same(d, o.d)) && same(z, o.z) && same(phi, o.phi) &&
+         same(gamma, o.gamma);
+}
+
+}  // namespace throwkit

@@ -1,0 +1,247 @@
+// hedgehog-build: builds a velocity hedgehog (report Alg. 1 / Alg. 3) into a HEDGEHOG .tkb file,
+// or merges the shards of one build. Options -> lib (hedgehog_build, hedgehog_file) -> exit code.
+#include <getopt.h>
+
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "throwkit/cli.hpp"
+#include "throwkit/error.hpp"
+#include "throwkit/hedgehog_build.hpp"
+#include "throwkit/hedgehog_file.hpp"
+#include "throwkit/interrupt.hpp"
+#include "throwkit/progress.hpp"
+#include "throwkit/robot.hpp"
+
+namespace {
+
+using namespace throwkit;
+
+void usage(FILE* out) {
+  std::fprintf(out,
+      "Usage: hedgehog-build [OPTIONS] -o OUT.tkb\n"
+      "       hedgehog-build --merge A.tkb B.tkb ... -o OUT.tkb\n"
+      "Builds a velocity hedgehog: for every key cell (d, z, phi, gamma) the joint configurations\n"
+      "with the highest tip speed along the cell's direction (docs/hedgehog.md).\n"
+      "\n"
+      "Robot:\n"
+      "      --robot URDF        robot model [default: share/robots/panda.urdf]\n"
+      "      --limits FILE       limits profile [default: share/robots/panda.limits]\n"
+      "      --base LINK         chain base link [default: the profile's base_link]\n"
+      "      --tip LINK          chain tip link [default: the profile's tip_link]\n"
+      "Keys (inclusive START:STEP:STOP; angles take a 'deg' suffix, else radians):\n"
+      "      --kind fixed|mobile fixed: D x Z x PHI x GAMMA; mobile: Z x PHI x GAMMA [fixed]\n"
+      "      --d RANGE           distance from the first joint's axis [m] [0:0.05:1.2]\n"
+      "      --z RANGE           tip height [m] [0:0.05:1.2]\n"
+      "      --phi RANGE         yaw relative to the outward radial direction [-90:15:90deg]\n"
+      "      --gamma RANGE       pitch [20:5:70deg]\n"
+      "Joint mesh:\n"
+      "      --dq RAD            mesh step [0.3]\n"
+      "      --joint-margin RAD  keep the mesh this far inside each position limit [0]\n"
+      "      --mesh-joints LIST  1-based joints to mesh, e.g. 2,3,4,5,6 [automatic: the joints\n"
+      "                          that move the tip, except a vertical first joint]\n"
+      "      --sv-min X          drop configurations whose 3 x n linear-velocity Jacobian has a\n"
+      "                          singular value below X [m/rad] [0.1]\n"
+      "      --bin nearest|tolerance\n"
+      "                          nearest: each tip in its closest (d, z) cell; tolerance: cells\n"
+      "                          with |z - Z| < tol and |d - D| < tol (the report's) [nearest]\n"
+      "      --tol M             tolerance of --bin tolerance [m] [0.01]\n"
+      "Speed:\n"
+      "      --lp pinv|full      pinv: dq = s J+ u (the report's LP); full: any dq with\n"
+      "                          Jv dq = s u inside the joint-speed box [full]\n"
+      "      --no-cartesian-limit\n"
+      "                          do not cap vmax at the profile's Cartesian speed [capped]\n"
+      "      --keep K            best configurations kept per cell [1]\n"
+      "Run:\n"
+      "      --threads N         worker threads [all cores]\n"
+      "      --shard K/N         build only part K of N (1-based) of the mesh [1/1]\n"
+      "      --merge             merge the shard files given as arguments\n"
+      "      --max-memory SIZE   refuse builds whose memory estimate exceeds SIZE (k, M, G) [4G]\n"
+      "  -o, --output FILE       output .tkb ('-' = stdout) [required]\n"
+      "  -q, --quiet             no progress bar or summary\n"
+      "  -h, --help              this help\n"
+      "      --version           print the version\n"
+      "\n"
+      "Example:\n"
+      "  hedgehog-build --bin tolerance --tol 0.01 --no-cartesian-limit -o hedgehog.tkb\n"
+      "  hedgehog-build --shard 1/2 -o s1.tkb && hedgehog-build --shard 2/2 -o s2.tkb &&\n"
+      "    hedgehog-build --merge s1.tkb s2.tkb -o hedgehog.tkb\n");
+}
+
+uint64_t parse_size(const std::string& opt, const std::string& text) {
+  std::string num = text;
+  double mult = 1;
+  if (!num.empty()) {
+    const char c = num.back();
+    const char* units = "kKmMgGtT";
+    if (std::string(units).find(c) != std::string::npos) {
+      const int p = static_cast<int>(std::string("kmgt").find(static_cast<char>(std::tolower(c))));
+      mult = std::pow(1024.0, p + 1);
+      num.pop_back();
+    }
+  }
+  const double v = cli::parse_double(opt, num);
+  if (!(v > 0)) throw usage_error(opt + ": '" + text + "' must be > 0");
+  return static_cast<uint64_t>(v * mult);
+}
+
+std::string human(uint64_t b) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f GiB (%llu bytes)", b / double(1ull << 30), static_cast<unsigned long long>(b));
+  return buf;
+}
+
+GridAxis axis_of(const cli::Range& r) { return GridAxis{r.start, r.step, r.count()}; }
+
+enum Opt {
+  kRobot = 1000, kLimits, kBase, kTip, kKind, kD, kZ, kPhi, kGamma, kDq, kMargin, kMeshJoints, kSvMin,
+  kBin, kTol, kLp, kNoCart, kKeep, kThreads, kShard, kMerge, kMaxMem, kVersion
+};
+
+int body(int argc, char** argv) {
+  static const option longopts[] = {
+      {"robot", required_argument, nullptr, kRobot},     {"limits", required_argument, nullptr, kLimits},
+      {"base", required_argument, nullptr, kBase},       {"tip", required_argument, nullptr, kTip},
+      {"kind", required_argument, nullptr, kKind},       {"d", required_argument, nullptr, kD},
+      {"z", required_argument, nullptr, kZ},             {"phi", required_argument, nullptr, kPhi},
+      {"gamma", required_argument, nullptr, kGamma},     {"dq", required_argument, nullptr, kDq},
+      {"joint-margin", required_argument, nullptr, kMargin},
+      {"mesh-joints", required_argument, nullptr, kMeshJoints},
+      {"sv-min", required_argument, nullptr, kSvMin},    {"bin", required_argument, nullptr, kBin},
+      {"tol", required_argument, nullptr, kTol},         {"lp", required_argument, nullptr, kLp},
+      {"no-cartesian-limit", no_argument, nullptr, kNoCart},
+      {"keep", required_argument, nullptr, kKeep},       {"threads", required_argument, nullptr, kThreads},
+      {"shard", required_argument, nullptr, kShard},     {"merge", no_argument, nullptr, kMerge},
+      {"max-memory", required_argument, nullptr, kMaxMem},
+      {"output", required_argument, nullptr, 'o'},       {"quiet", no_argument, nullptr, 'q'},
+      {"help", no_argument, nullptr, 'h'},               {"version", no_argument, nullptr, kVersion},
+      {nullptr, 0, nullptr, 0}};
+
+  HedgehogOptions opt;
+  opt.grid.d = axis_of(cli::parse_range("--d", "0:0.05:1.2"));
+  opt.grid.z = axis_of(cli::parse_range("--z", "0:0.05:1.2"));
+  opt.grid.phi = axis_of(cli::parse_range("--phi", "-90:15:90deg", true));
+  opt.grid.gamma = axis_of(cli::parse_range("--gamma", "20:5:70deg", true));
+  std::string robot_path, limits_path, base, tip, out;
+  bool merge = false, quiet = false, d_given = false;
+  uint64_t max_memory = 4ull << 30;
+
+  opterr = 0;
+  int c;
+  while ((c = getopt_long(argc, argv, ":o:qh", longopts, nullptr)) != -1) {
+    const std::string arg = optarg ? optarg : "";
+    switch (c) {
+      case kRobot: robot_path = arg; break;
+      case kLimits: limits_path = arg; break;
+      case kBase: base = arg; break;
+      case kTip: tip = arg; break;
+      case kKind:
+        if (arg == "fixed") opt.grid.kind = HedgehogKind::fixed;
+        else if (arg == "mobile") opt.grid.kind = HedgehogKind::mobile;
+        else throw usage_error("--kind: '" + arg + "' is not fixed or mobile");
+        break;
+      case kD: opt.grid.d = axis_of(cli::parse_range("--d", arg)); d_given = true; break;
+      case kZ: opt.grid.z = axis_of(cli::parse_range("--z", arg)); break;
+      case kPhi: opt.grid.phi = axis_of(cli::parse_range("--phi", arg, true)); break;
+      case kGamma: opt.grid.gamma = axis_of(cli::parse_range("--gamma", arg, true)); break;
+      case kDq: opt.dq = cli::parse_double("--dq", arg); break;
+      case kMargin: opt.joint_margin = cli::parse_double("--joint-margin", arg); break;
+      case kMeshJoints:
+        opt.mesh_joints.clear();
+        for (double j : cli::parse_list("--mesh-joints", arg)) {
+          if (j != std::floor(j) || j < 1 || j > 32) throw usage_error("--mesh-joints: '" + arg + "' is not a list of joint numbers 1..32");
+          opt.mesh_joints.push_back(static_cast<int>(j) - 1);
+        }
+        break;
+      case kSvMin: opt.sv_min = cli::parse_double("--sv-min", arg); break;
+      case kBin:
+        if (arg == "nearest") opt.bin = Binning::nearest;
+        else if (arg == "tolerance") opt.bin = Binning::tolerance;
+        else throw usage_error("--bin: '" + arg + "' is not nearest or tolerance");
+        break;
+      case kTol: opt.tol = cli::parse_double("--tol", arg); break;
+      case kLp:
+        if (arg == "pinv") opt.lp = HedgehogLp::pinv;
+        else if (arg == "full") opt.lp = HedgehogLp::full;
+        else throw usage_error("--lp: '" + arg + "' is not pinv or full");
+        break;
+      case kNoCart: opt.cartesian_limit = false; break;
+      case kKeep: opt.keep = static_cast<int>(cli::parse_int("--keep", arg, 1, 1000)); break;
+      case kThreads: opt.threads = static_cast<int>(cli::parse_int("--threads", arg, 1, 1024)); break;
+      case kShard: {
+        const auto slash = arg.find('/');
+        if (slash == std::string::npos) throw usage_error("--shard: '" + arg + "' is not K/N");
+        opt.shard = static_cast<int>(cli::parse_int("--shard", arg.substr(0, slash), -1000000, 1000000));
+        opt.shards = static_cast<int>(cli::parse_int("--shard", arg.substr(slash + 1), -1000000, 1000000));
+        if (opt.shards < 1 || opt.shard < 1 || opt.shard > opt.shards)
+          throw usage_error("--shard: " + arg + " is out of range (need 1 <= K <= N)");
+        break;
+      }
+      case kMerge: merge = true; break;
+      case kMaxMem: max_memory = parse_size("--max-memory", arg); break;
+      case 'o': out = arg; break;
+      case 'q': quiet = true; break;
+      case 'h': usage(stdout); return 0;
+      case kVersion: std::printf("hedgehog-build (%s)\n", cli::version()); return 0;
+      case ':': throw usage_error(std::string(argv[optind - 1]) + ": missing argument");
+      default: throw usage_error(std::string("unknown option '") + argv[optind - 1] + "' (see --help)");
+    }
+  }
+  if (out.empty()) throw usage_error("missing -o FILE (see --help)");
+  if (opt.grid.kind == HedgehogKind::mobile && d_given) throw usage_error("--d: the mobile kind has no d key");
+  interrupt::install_handlers();
+  const std::string command = cli::command_line(argc, argv);
+
+  if (merge) {
+    std::vector<std::string> inputs(argv + optind, argv + argc);
+    if (inputs.empty()) throw usage_error("--merge: give the shard files to merge");
+    HedgehogFile merged = merge_hedgehog_files(inputs);
+    merged.meta.emplace_back("command", command);
+    write_hedgehog(out, merged.hedgehog, merged.meta, merged.joint_names);
+    if (!quiet) std::fprintf(stderr, "hedgehog-build: merged %zu shards into %s\n", inputs.size(), out.c_str());
+    return 0;
+  }
+  if (optind < argc) throw usage_error(std::string("unexpected argument '") + argv[optind] + "'");
+
+  if (robot_path.empty()) robot_path = default_robot_urdf();
+  if (limits_path.empty()) limits_path = default_limits_profile();
+  const LimitsProfile profile = LimitsProfile::load(limits_path);
+  if (base.empty()) base = profile.base_link;
+  if (tip.empty()) tip = profile.tip_link;
+  if (base.empty() || tip.empty()) throw usage_error("no --base/--tip given and the limits profile names none");
+  const RobotModel robot = RobotModel::load(robot_path, base, tip);
+
+  const HedgehogSetup setup = prepare_hedgehog(robot, profile.cart_speed_max, opt);
+  if (setup.memory_estimate > max_memory)
+    throw input_error("the build needs about " + human(setup.memory_estimate) + " of memory, more than --max-memory " +
+                      human(max_memory) + " (raise --max-memory, use --shard or a coarser --dq)");
+  Metadata meta = hedgehog_metadata(opt, setup, robot, limits_path);
+  meta.emplace_back("command", command);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  Progress progress("hedgehog-build", !quiet && stderr_is_terminal());
+  const Hedgehog h = build_hedgehog(setup, opt, &progress);
+  progress.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (opt.shards == 1 && h.config_mesh.empty())
+    throw Error(Exit::no_solution, "no configuration of the mesh lands in the grid and passes --sv-min");
+  write_hedgehog(out, h, meta, robot.joint_names());
+  if (!quiet)
+    std::fprintf(stderr,
+                 "hedgehog-build: %s: mesh %lld (shard %lld), binned %lld, used %lld, %lld cells x directions, "
+                 "%lld LP solves, %lld configs, %.2f s\n",
+                 out.c_str(), static_cast<long long>(h.counts.mesh), static_cast<long long>(h.counts.shard_mesh),
+                 static_cast<long long>(h.counts.binned), static_cast<long long>(h.counts.used),
+                 static_cast<long long>(h.vmax.size()), static_cast<long long>(h.counts.solves),
+                 static_cast<long long>(h.config_mesh.size()), seconds);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return throwkit::cli::run_tool("hedgehog-build", argc, argv, body); }
