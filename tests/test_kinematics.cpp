@@ -1,4 +1,4 @@
-// Kinematics and PositionFk against independent references: the Panda's published modified-DH
+// Kinematics and RevoluteChain against independent references: the Panda's published modified-DH
 // table, a hand-written twin of a general test chain, and finite differences for the Jacobian.
 #include <cmath>
 #include <random>
@@ -10,10 +10,11 @@
 
 #include "throwkit/error.hpp"
 #include "throwkit/kinematics.hpp"
+#include "throwkit/revolute_chain.hpp"
 #include "throwkit/robot.hpp"
 
 using throwkit::Kinematics;
-using throwkit::PositionFk;
+using throwkit::RevoluteChain;
 using throwkit::RobotModel;
 
 namespace {
@@ -93,7 +94,7 @@ Eigen::Vector3d rotation_log(const Eigen::Matrix3d& R) {
 void check_fk_against(const RobotModel& m, Eigen::Matrix4d (*reference)(const Eigen::VectorXd&),
                       unsigned seed) {
   Kinematics kin(m);
-  const PositionFk fast(m);
+  const RevoluteChain fast = RevoluteChain::from_kdl(m.chain());
   std::mt19937_64 rng(seed);
   double worst_p = 0, worst_r = 0, worst_fast = 0;
   for (int n = 0; n < kConfigs; ++n) {
@@ -102,7 +103,7 @@ void check_fk_against(const RobotModel& m, Eigen::Matrix4d (*reference)(const Ei
     const Eigen::Isometry3d T = kin.pose(q);
     worst_p = std::max(worst_p, (T.translation() - ref.block<3, 1>(0, 3)).norm());
     worst_r = std::max(worst_r, (T.linear() - ref.block<3, 3>(0, 0)).cwiseAbs().maxCoeff());
-    worst_fast = std::max(worst_fast, (fast.position(q) - ref.block<3, 1>(0, 3)).norm());
+    worst_fast = std::max(worst_fast, (fast.position(q.data()) - ref.block<3, 1>(0, 3)).norm());
     ASSERT_EQ(kin.position(q), T.translation()) << "position() and pose() disagree";
   }
   EXPECT_LE(worst_p, 1e-9);
@@ -159,16 +160,16 @@ TEST(Kinematics, PandaZeroPoseKnownPoint) {
   EXPECT_NEAR(p.z(), 0.333 + 0.316 + 0.384 - 0.107 - 0.105, 1e-12);
 }
 
-TEST(Kinematics, PositionFkMatchesKdl) {
+TEST(Kinematics, RevoluteChainMatchesKdl) {
   const RobotModel m = load_panda();
   Kinematics kin(m);
-  const PositionFk fast(m);
+  const RevoluteChain fast = RevoluteChain::from_kdl(m.chain());
   EXPECT_EQ(fast.dof(), 7);
   std::mt19937_64 rng(5);
   double worst = 0;
   for (int n = 0; n < kConfigs; ++n) {
     const Eigen::VectorXd q = random_q(m, rng);
-    worst = std::max(worst, (fast.position(q) - kin.position(q)).norm());
+    worst = std::max(worst, (fast.position(q.data()) - kin.position(q)).norm());
   }
   EXPECT_LE(worst, 1e-12);
 }
@@ -187,15 +188,13 @@ TEST(Kinematics, OutlivesModelAndMoves) {
 
 TEST(Kinematics, WrongSizeIsInternalError) {
   Kinematics kin(load_panda());
-  const PositionFk fast(load_panda());
   Eigen::Matrix<double, 6, Eigen::Dynamic> J;
   const Eigen::VectorXd q6 = Eigen::VectorXd::Zero(6);
-  for (int which = 0; which < 4; ++which) {
+  for (int which = 0; which < 3; ++which) {
     try {
       if (which == 0) kin.position(q6);
       if (which == 1) kin.pose(q6);
       if (which == 2) kin.jacobian(q6, J);
-      if (which == 3) fast.position(q6);
       ADD_FAILURE() << "no error for case " << which;
     } catch (const throwkit::Error& e) {
       EXPECT_EQ(e.code(), throwkit::Exit::internal);

@@ -1,4 +1,4 @@
-// Kinematics (KDL recursive FK + Jacobian solvers) and PositionFk (folded fixed frames).
+// Kinematics: KDL recursive FK + Jacobian solvers.
 #include "throwkit/kinematics.hpp"
 
 #include <cmath>
@@ -78,49 +78,6 @@ void Kinematics::jacobian(const Eigen::VectorXd& q, Eigen::Matrix<double, 6, Eig
   const int rc = k.jac.JntToJac(k.q, k.J);
   if (rc < 0) throw internal_error(std::string("Kinematics::jacobian: KDL failed: ") + k.jac.strError(rc));
   J = k.J.data;
-}
-
-PositionFk::PositionFk(const RobotModel& model) {
-  // Each segment is Trans(o) Rot(a, q) Trans(-o) f_tip = [Trans(o) C] Rz(q) [C^T Trans(-o) f_tip]
-  // with C z = a; neighbouring fixed parts multiply into one M_k.
-  Eigen::Isometry3d left = Eigen::Isometry3d::Identity();
-  for (const KDL::Segment& s : model.chain().segments) {
-    const KDL::Joint& j = s.getJoint();
-    const Eigen::Isometry3d f_tip = to_eigen(s.getFrameToTip());
-    if (j.getType() == KDL::Joint::Fixed) {
-      left = left * f_tip;
-      continue;
-    }
-    if (j.getType() != KDL::Joint::RotAxis && j.getType() != KDL::Joint::RotX &&
-        j.getType() != KDL::Joint::RotY && j.getType() != KDL::Joint::RotZ)
-      throw internal_error("PositionFk: joint '" + j.getName() + "' is not revolute");
-    const KDL::Vector o = j.JointOrigin(), a = j.JointAxis();
-    // C = [e1 e2 a]: any right-handed orthonormal basis whose z column is the axis.
-    const Eigen::Vector3d az = Eigen::Vector3d(a.x(), a.y(), a.z()).normalized();
-    const Eigen::Vector3d e1 = az.unitOrthogonal();
-    Eigen::Isometry3d C = Eigen::Isometry3d::Identity();
-    C.linear() << e1, az.cross(e1), az;
-    const Eigen::Translation3d to_o(o.x(), o.y(), o.z());
-    const Eigen::Isometry3d M = left * to_o * C;
-    R_.push_back(M.linear());
-    p_.push_back(M.translation());
-    left = C.inverse() * to_o.inverse() * f_tip;
-  }
-  R_.push_back(left.linear());
-  p_.push_back(left.translation());
-}
-
-Eigen::Vector3d PositionFk::position(const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  const int n = dof();
-  check_size("PositionFk::position", q.size(), n);
-  Eigen::Vector3d v = p_[n];
-  for (int k = n - 1; k >= 0; --k) {
-    const double c = std::cos(q[k]), s = std::sin(q[k]);
-    const Eigen::Vector3d w(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
-    v.noalias() = R_[k] * w;
-    v += p_[k];
-  }
-  return v;
 }
 
 }  // namespace throwkit

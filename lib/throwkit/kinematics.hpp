@@ -1,9 +1,8 @@
-// Forward kinematics and the geometric Jacobian of a RobotModel's chain, through KDL, plus a
-// fast position-only FK for hot loops.
+// Forward kinematics and the geometric Jacobian of a RobotModel's chain, through KDL.
+// Hot loops use RevoluteChain (revolute_chain.hpp), which is tested against this.
 #pragma once
 
 #include <memory>
-#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -33,22 +32,6 @@ class Kinematics {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-};
-
-//! Tip position only, without KDL: the chain is folded into fixed frames M_0..M_n with every
-//! joint turned to rotate about z, so p = M_0 Rz(q_1) M_1 ... Rz(q_n) M_n * 0. No allocation;
-//! immutable after construction, share between threads freely.
-class PositionFk {
- public:
-  explicit PositionFk(const RobotModel& model);
-
-  int dof() const { return static_cast<int>(R_.size()) - 1; }
-  //! Tip position in the base frame [m]. q.size() must equal dof().
-  Eigen::Vector3d position(const Eigen::Ref<const Eigen::VectorXd>& q) const;
-
- private:
-  std::vector<Eigen::Matrix3d> R_;  // rotation of M_k
-  std::vector<Eigen::Vector3d> p_;  // translation of M_k [m]
 };
 
 }  // namespace throwkit

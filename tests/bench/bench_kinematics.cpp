@@ -1,4 +1,4 @@
-// Per-configuration cost of the Panda's FK and Jacobian: KDL solvers vs PositionFk.
+// Per-configuration cost of the Panda's FK and Jacobian: KDL solvers vs RevoluteChain.
 // Configurations are drawn once (fixed seed) and cycled, so the timed loop is only kinematics.
 #include <random>
 #include <string>
@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "throwkit/kinematics.hpp"
+#include "throwkit/revolute_chain.hpp"
 #include "throwkit/robot.hpp"
 
 namespace {
@@ -56,17 +57,32 @@ void BM_KdlJacobian(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_PositionFk(benchmark::State& state) {
-  const throwkit::PositionFk fk(panda());
+void BM_RevoluteChainPosition(benchmark::State& state) {
+  const auto fk = throwkit::RevoluteChain::from_kdl(panda().chain());
   const auto qs = configs();
   size_t i = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(fk.position(qs[i++ & 1023]));
+  for (auto _ : state) benchmark::DoNotOptimize(fk.position(qs[i++ & 1023].data()));
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_RevoluteChainJacobian(benchmark::State& state) {
+  const auto fk = throwkit::RevoluteChain::from_kdl(panda().chain());
+  const auto qs = configs();
+  Eigen::Vector3d p;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, fk.dof());
+  size_t i = 0;
+  for (auto _ : state) {
+    fk.jacobian(qs[i++ & 1023].data(), p, J);
+    benchmark::DoNotOptimize(J.data());
+    benchmark::ClobberMemory();
+  }
   state.SetItemsProcessed(state.iterations());
 }
 
 BENCHMARK(BM_KdlPosition);
 BENCHMARK(BM_KdlPose);
 BENCHMARK(BM_KdlJacobian);
-BENCHMARK(BM_PositionFk);
+BENCHMARK(BM_RevoluteChainPosition);
+BENCHMARK(BM_RevoluteChainJacobian);
 
 }  // namespace
