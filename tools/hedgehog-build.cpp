@@ -73,29 +73,6 @@ void usage(FILE* out) {
       "    hedgehog-build --merge s1.tkb s2.tkb -o hedgehog.tkb\n");
 }
 
-uint64_t parse_size(const std::string& opt, const std::string& text) {
-  std::string num = text;
-  double mult = 1;
-  if (!num.empty()) {
-    const char c = num.back();
-    const char* units = "kKmMgGtT";
-    if (std::string(units).find(c) != std::string::npos) {
-      const int p = static_cast<int>(std::string("kmgt").find(static_cast<char>(std::tolower(c))));
-      mult = std::pow(1024.0, p + 1);
-      num.pop_back();
-    }
-  }
-  const double v = cli::parse_double(opt, num);
-  if (!(v > 0)) throw usage_error(opt + ": '" + text + "' must be > 0");
-  return static_cast<uint64_t>(v * mult);
-}
-
-std::string human(uint64_t b) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f GiB (%llu bytes)", b / double(1ull << 30), static_cast<unsigned long long>(b));
-  return buf;
-}
-
 GridAxis axis_of(const cli::Range& r) { return GridAxis{r.start, r.step, r.count()}; }
 
 enum Opt {
@@ -183,7 +160,7 @@ int body(int argc, char** argv) {
         break;
       }
       case kMerge: merge = true; break;
-      case kMaxMem: max_memory = parse_size("--max-memory", arg); break;
+      case kMaxMem: max_memory = cli::parse_size("--max-memory", arg); break;
       case 'o': out = arg; break;
       case 'q': quiet = true; break;
       case 'h': usage(stdout); return 0;
@@ -218,8 +195,8 @@ int body(int argc, char** argv) {
 
   const HedgehogSetup setup = prepare_hedgehog(robot, profile.cart_speed_max, opt);
   if (setup.memory_estimate > max_memory)
-    throw input_error("the build needs about " + human(setup.memory_estimate) + " of memory, more than --max-memory " +
-                      human(max_memory) + " (raise --max-memory, use --shard or a coarser --dq)");
+    throw input_error("the build needs about " + cli::human_bytes(static_cast<double>(setup.memory_estimate)) + " of memory, more than --max-memory " +
+                      cli::human_bytes(static_cast<double>(max_memory)) + " (raise --max-memory, use --shard or a coarser --dq)");
   Metadata meta = hedgehog_metadata(opt, setup, robot, limits_path);
   meta.emplace_back("command", command);
 

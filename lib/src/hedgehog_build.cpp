@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "throwkit/cli.hpp"
 #include "throwkit/error.hpp"
 #include "throwkit/progress.hpp"
 #include "throwkit/speed_dual.hpp"
@@ -305,11 +306,7 @@ class CellWorker {
   FullSpeedLp lp_;
 };
 
-std::string fmt17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using cli::format_double;
 
 }  // namespace
 
@@ -336,7 +333,7 @@ HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, c
   for (int i = 0; i < s.chain.dof(); ++i)
     if (!(lim.dq_max(i) > 0)) throw input_error(robot.urdf_path() + ": joint '" + s.joint_names[i] + "' has no velocity range");
   s.cap = opt.cartesian_limit ? cart_speed_max : std::numeric_limits<double>::infinity();
-  if (!(s.cap > 0)) throw input_error("Cartesian speed limit must be > 0, got " + fmt17(s.cap));
+  if (!(s.cap > 0)) throw input_error("Cartesian speed limit must be > 0, got " + format_double(s.cap));
 
   const bool vertical = first_joint_vertical(s.chain);
   if (g.kind == HedgehogKind::fixed && !vertical)
@@ -359,12 +356,12 @@ HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, c
     for (int i = 0; i < s.chain.dof(); ++i) {
       if (std::find(js.begin(), js.end(), i) != js.end()) continue;
       s.selection.q_hold(i) = std::min(std::max(0.0, lim.q_min(i)), lim.q_max(i));
-      s.selection.notes.push_back(s.joint_names[i] + " held at " + fmt17(s.selection.q_hold(i)) + " (--mesh-joints)");
+      s.selection.notes.push_back(s.joint_names[i] + " held at " + format_double(s.selection.q_hold(i)) + " (--mesh-joints)");
     }
   }
   s.mesh = JointMesh::make(s.selection, lim.q_min, lim.q_max, opt.dq, opt.joint_margin, s.joint_names);
   const int64_t size = s.mesh.size();
-  if (size >= (int64_t(1) << 40)) throw input_error("--dq " + fmt17(opt.dq) + ": the joint mesh has more than 2^40 configurations");
+  if (size >= (int64_t(1) << 40)) throw input_error("--dq " + format_double(opt.dq) + ": the joint mesh has more than 2^40 configurations");
   s.shard_begin = size * (opt.shard - 1) / opt.shards;
   s.shard_end = size * opt.shard / opt.shards;
 

@@ -15,12 +15,7 @@ namespace throwkit {
 
 namespace {
 
-std::string fmt17(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using cli::format_double;
 
 std::string join(const std::vector<std::string>& v, const char* sep) {
   std::string s;
@@ -112,7 +107,7 @@ Metadata hedgehog_metadata(const HedgehogOptions& opt, const HedgehogSetup& setu
   add("kind", kind_name(opt.grid.kind));
   add("lp", lp_name(opt.lp));
   add("cartesian_limit", opt.cartesian_limit ? "on" : "off");
-  add("cap", fmt17(setup.cap));
+  add("cap", format_double(setup.cap));
   add("robot", robot.urdf_path());
   add("robot_sha256", robot.urdf_sha256());
   add("limits", limits_path);
@@ -122,18 +117,18 @@ Metadata hedgehog_metadata(const HedgehogOptions& opt, const HedgehogSetup& setu
   add("joints", join(setup.joint_names, ","));
   std::vector<std::string> meshed, hold;
   for (int i : setup.mesh.joints) meshed.push_back(setup.joint_names[i]);
-  for (int i = 0; i < setup.mesh.dof(); ++i) hold.push_back(fmt17(setup.mesh.q_hold(i)));
+  for (int i = 0; i < setup.mesh.dof(); ++i) hold.push_back(format_double(setup.mesh.q_hold(i)));
   add("mesh_joints", join(meshed, ","));
   add("mesh", setup.mesh.describe(setup.joint_names));
   add("mesh_size", std::to_string(setup.mesh.size()));
   add("q_hold", join(hold, ","));
   add("held", setup.selection.notes.empty() ? "none" : join(setup.selection.notes, "; "));
-  add("dq", fmt17(opt.dq));
-  add("joint_margin", fmt17(opt.joint_margin));
-  add("sv_min", fmt17(opt.sv_min));
+  add("dq", format_double(opt.dq));
+  add("joint_margin", format_double(opt.joint_margin));
+  add("sv_min", format_double(opt.sv_min));
   add("sv_matrix", "Jv (3 x n linear-velocity Jacobian)");
   add("bin", binning_name(opt.bin));
-  add("tol", fmt17(opt.tol));
+  add("tol", format_double(opt.tol));
   add("keep", std::to_string(opt.keep));
   if (opt.grid.kind == HedgehogKind::fixed) add("grid_d", opt.grid.d.to_string());
   add("grid_z", opt.grid.z.to_string());
