@@ -4,6 +4,32 @@ configure_file(throwkit/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/thr
 add_library(throwkit SHARED
   src/cli.cpp
   src/tkb.cpp
+  src/crc32c.cpp
+  src/atomic_file.cpp
+  src/interrupt.cpp
+  src/sha256.cpp
+  src/npy.cpp
+  src/flight.cpp
+  src/brt.cpp
+  src/robot.cpp
+  src/limits_profile.cpp
+  src/share_dir.cpp
+  src/kinematics.cpp
+  src/bottle_model.cpp
+  src/bottle_sim.cpp
+  src/bottle_landing.cpp
+  src/lp_simplex.cpp
+  src/velocity_lp.cpp
+  src/flip_problem.cpp
+  src/flip_solve.cpp
+  src/flipset.cpp
+  src/revolute_chain.cpp
+  src/joint_mesh.cpp
+  src/hedgehog_grid.cpp
+  src/speed_dual.cpp
+  src/progress.cpp
+  src/hedgehog_build.cpp
+  src/hedgehog_file.cpp
 )
 target_include_directories(throwkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

@@ -18,6 +18,68 @@ function(throwkit_cli_test name script)
 endfunction()
 
 throwkit_test(test_cli test_cli.cpp)
+throwkit_test(test_tkb test_tkb.cpp)
+throwkit_test(test_tkb_write test_tkb_write.cpp)
+throwkit_test(test_checksums test_checksums.cpp)
+# Test-only writer of sample .tkb files for the CLI and fuzz tests (output in bin/).
+add_executable(make_sample_tkb make_sample_tkb.cpp)
+target_link_libraries(make_sample_tkb PRIVATE throwkit throwkit_warnings)
+throwkit_cli_test(cli_tk_tools cli_tk_tools.sh)
+# libFuzzer target for the .tkb reader. The main build may use g++, so clang++ is invoked
+# directly on the few sources the reader needs; skipped when clang++ cannot link -fsanitize=fuzzer.
+find_program(THROWKIT_CLANGXX NAMES clang++ clang++-14)
+if(THROWKIT_CLANGXX)
+  set(probe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp)
+  file(WRITE ${probe} "#include <cstdint>\n#include <cstddef>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
+  execute_process(COMMAND ${THROWKIT_CLANGXX} -fsanitize=fuzzer,address,undefined ${probe}
+                          -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe
+                  RESULT_VARIABLE fuzz_probe_rc OUTPUT_QUIET ERROR_QUIET)
+  if(fuzz_probe_rc EQUAL 0)
+    get_target_property(eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+    set(fuzz_out ${PROJECT_BINARY_DIR}/bin/fuzz_tkb_reader)
+    set(fuzz_srcs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tkb_reader.cpp
+        ${PROJECT_SOURCE_DIR}/lib/src/tkb.cpp ${PROJECT_SOURCE_DIR}/lib/src/crc32c.cpp
+        ${PROJECT_SOURCE_DIR}/lib/src/atomic_file.cpp ${PROJECT_SOURCE_DIR}/lib/src/interrupt.cpp)
+    set(fuzz_hdrs ${PROJECT_SOURCE_DIR}/lib/throwkit/tkb.hpp ${PROJECT_SOURCE_DIR}/lib/throwkit/crc32c.hpp
+        ${PROJECT_SOURCE_DIR}/lib/throwkit/atomic_file.hpp ${PROJECT_SOURCE_DIR}/lib/throwkit/interrupt.hpp
+        ${PROJECT_SOURCE_DIR}/lib/throwkit/error.hpp)
+    add_custom_command(OUTPUT ${fuzz_out}
+      COMMAND ${THROWKIT_CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined
+              -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/lib "-I$<JOIN:${eigen_inc},;-I>"
+              ${fuzz_srcs} -o ${fuzz_out}
+      DEPENDS ${fuzz_srcs} ${fuzz_hdrs}
+      COMMAND_EXPAND_LISTS
+      COMMENT "Building libFuzzer target fuzz_tkb_reader with ${THROWKIT_CLANGXX}")
+    add_custom_target(fuzz_tkb_reader ALL DEPENDS ${fuzz_out})
+    add_test(NAME fuzz_tkb_reader COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz_tkb.sh
+             ${PROJECT_BINARY_DIR}/bin 15)
+  else()
+    message(STATUS "clang++ cannot link -fsanitize=fuzzer: fuzz_tkb_reader skipped")
+  endif()
+endif()
+throwkit_test(test_flight test_flight.cpp)
+throwkit_test(test_brt test_brt.cpp)
+throwkit_cli_test(cli_brt_gen cli_brt_gen.sh)
+throwkit_test(test_robot test_robot.cpp)
+throwkit_test(test_kinematics test_kinematics.cpp)
+# LP: GLPK is an independent reference for these two tests only.
+find_library(GLPK_LIBRARY glpk REQUIRED)
+throwkit_test(test_lp_simplex test_lp_simplex.cpp)
+target_link_libraries(test_lp_simplex PRIVATE ${GLPK_LIBRARY})
+throwkit_test(test_velocity_lp test_velocity_lp.cpp)
+target_link_libraries(test_velocity_lp PRIVATE ${GLPK_LIBRARY})
+throwkit_test(test_bottle test_bottle.cpp)
+throwkit_cli_test(cli_bottle_sim cli_bottle_sim.sh)
+throwkit_test(test_flip_problem test_flip_problem.cpp)
+throwkit_test(test_flip_solve test_flip_solve.cpp)
+throwkit_cli_test(cli_flip_solve cli_flip_solve.sh)
+
+# hedgehog-build (issue 3)
+throwkit_test(test_revolute_chain test_revolute_chain.cpp)
+throwkit_test(test_hedgehog_grid test_hedgehog_grid.cpp)
+throwkit_test(test_speed_dual test_speed_dual.cpp)
+throwkit_test(test_hedgehog_build test_hedgehog_build.cpp)
+throwkit_cli_test(cli_hedgehog_build cli_hedgehog_build.sh)
 
 if(THROWKIT_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -26,4 +88,7 @@ if(THROWKIT_BENCHMARKS)
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE throwkit throwkit_warnings benchmark::benchmark benchmark::benchmark_main)
   endfunction()
+  throwkit_bench(bench_kinematics bench/bench_kinematics.cpp)
+  throwkit_bench(bench_tkb bench/bench_tkb.cpp)
+  throwkit_bench(bench_lp bench/bench_lp.cpp)
 endif()
