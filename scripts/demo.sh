@@ -1,12 +1,34 @@
 #!/usr/bin/env bash
-# The main job end to end on the shipped defaults (run by `make demo`).
+# The main job end to end on the shipped defaults (run by `make demo`):
+# the BRT, the fixed-base velocity hedgehog of the shipped Panda, and a bottle flip replayed
+# in the two-mass bottle simulator.
 set -euo pipefail
 BIN=${BIN:-build/bin}
 OUT=${OUT:-demo-out}
 mkdir -p "$OUT"
 
-echo "== brt-gen: backward reachable tube of landing states (gravity only)"
+step() { printf '\n== %s\n' "$*"; }
+
+step "brt-gen: backward reachable tube of landing states (gravity only, report §1.1)"
 "$BIN/brt-gen" -o "$OUT/brt.tkb"
 "$BIN/tk-info" "$OUT/brt.tkb"
-echo "== first BRT states"
-"$BIN/tk-dump" "$OUT/brt.tkb" states --csv | head -n 5
+echo "-- first BRT states"
+"$BIN/tk-dump" "$OUT/brt.tkb" states --csv | sed -n 1,4p
+
+step "hedgehog-build: fixed-base hedgehog of the Panda on the report's grid (Table 2.1, dq = 0.3)"
+"$BIN/hedgehog-build" $(grep -v '^#' share/grids/hedgehog-fixed.grid) -o "$OUT/hedgehog.tkb"
+"$BIN/tk-info" "$OUT/hedgehog.tkb" | grep -E '^(kind|  (vmax|configs|config|dq_max))|lp|cartesian' || true
+echo "-- fastest release speed per cell (m/s), highest first:"
+"$BIN/tk-dump" "$OUT/hedgehog.tkb" vmax --csv | tail -n +2 | tr ',' '\n' | sort -g -r | sed -n 1,3p
+
+step "flip-solve: a bottle flip from one Panda configuration (report ch. 4, Cartesian cap off as in its simulation)"
+q=0,-1.7628,0,-0.6718,0,3.5825,0.785398
+"$BIN/flip-solve" --q "$q" --no-cartesian-limit -o "$OUT/flip.csv" 2> "$OUT/flip.log"
+cat "$OUT/flip.csv"
+replay=$(sed -n 's/^flip-solve: replay: bottle-sim //p' "$OUT/flip.log")
+
+step "bottle-sim: replaying that release with the two-mass bottle model (report §4.2)"
+# shellcheck disable=SC2086  # the replay line is a list of options
+"$BIN/bottle-sim" $replay --dt 1e-4
+
+step "done: outputs in $OUT/"
