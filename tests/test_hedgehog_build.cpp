@@ -105,6 +105,14 @@ double independent_speed(Kinematics& kin, const Eigen::VectorXd& q, double phi, 
 }
 
 // Every stored slot re-derived: tip position, cell membership, filter, vmax, dq_max.
+// Smallest singular value of the Jacobian the --sv-min filter tests (KDL, SVD).
+double filter_singular_value(Kinematics& kin, const Eigen::VectorXd& q, SvJacobian which) {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, q.size());
+  kin.jacobian(q, J);
+  const Eigen::MatrixXd M = which == SvJacobian::full ? Eigen::MatrixXd(J) : Eigen::MatrixXd(J.topRows<3>());
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(M).singularValues().minCoeff();
+}
+
 void check_hedgehog(const Hedgehog& h, const HedgehogOptions& o) {
   Kinematics kin(panda());
   const HedgehogGrid& g = h.grid;
@@ -139,8 +147,7 @@ void check_hedgehog(const Hedgehog& h, const HedgehogOptions& o) {
     Eigen::Vector3d u;
     Eigen::Matrix<double, 3, Eigen::Dynamic> Jv;
     const double v = independent_speed(kin, q, g.phi.value(s.iphi), g.gamma.value(s.igamma), o.lp, cap, &u, &Jv);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jv);
-    EXPECT_GE(svd.singularValues()(2), o.sv_min);
+    EXPECT_GE(filter_singular_value(kin, q, o.sv_jacobian), o.sv_min);
     EXPECT_NEAR(h.vmax[slot], v, 1e-9 * std::max(1.0, v)) << slot;
     const Eigen::Map<const Eigen::VectorXd> dq(&h.dq_max[slot * h.dof], h.dof);
     EXPECT_LT((Jv * dq - h.vmax[slot] * u).norm(), 1e-9) << slot;
@@ -185,6 +192,20 @@ TEST(HedgehogBuild, EverySlotReDerivedPinvAndFull) {
   EXPECT_GT(faster, 0);
 }
 
+TEST(HedgehogBuild, LinearRowsFilterKeepsASupersetOfTheFullJacobianFilter) {
+  // Cauchy interlacing: Jv Jv^T is a principal block of J J^T, so sigma_min(Jv) >= sigma_min(J).
+  HedgehogOptions o = small_options();
+  o.sv_jacobian = SvJacobian::linear;
+  const Hedgehog lin = build(o);
+  check_hedgehog(lin, o);
+  o.sv_jacobian = SvJacobian::full;
+  const Hedgehog full = build(o);
+  EXPECT_EQ(lin.counts.binned, full.counts.binned);
+  EXPECT_GT(full.counts.used, 0);
+  EXPECT_LT(full.counts.used, lin.counts.used);
+  for (int64_t s = 0; s < full.slots(); ++s) EXPECT_LE(full.vmax[s], lin.vmax[s] * (1 + 1e-12)) << s;
+}
+
 TEST(HedgehogBuild, CapIsTheMinimumOfCapAndUncappedFull) {
   HedgehogOptions o = small_options();
   const Hedgehog uncapped = build(o);
@@ -218,10 +239,7 @@ TEST(HedgehogBuild, EachSlotIsTheBruteForceMaximumOfItsCell) {
     if (fd < 0 || fd >= g.d.count || fz < 0 || fz >= g.z.count) continue;
     const int64_t c = g.cell(static_cast<int64_t>(fd), static_cast<int64_t>(fz));
     if (c != cells[0] && c != cells[1] && c != cells[2]) continue;
-    Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, q.size());
-    kin.jacobian(q, J);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(J.topRows<3>());
-    if (svd.singularValues()(2) >= o.sv_min) members[c].push_back(q);
+    if (filter_singular_value(kin, q, o.sv_jacobian) >= o.sv_min) members[c].push_back(q);
   }
   for (int64_t c : cells) {
     ASSERT_FALSE(members[c].empty()) << c;

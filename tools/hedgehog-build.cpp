@@ -45,8 +45,11 @@ void usage(FILE* out) {
       "      --joint-margin RAD  keep the mesh this far inside each position limit [0]\n"
       "      --mesh-joints LIST  1-based joints to mesh, e.g. 2,3,4,5,6 [automatic: the joints\n"
       "                          that move the tip, except a vertical first joint]\n"
-      "      --sv-min X          drop configurations whose 3 x n linear-velocity Jacobian has a\n"
-      "                          singular value below X [m/rad] [0.1]\n"
+      "      --sv-min X          drop configurations whose Jacobian has a singular value below X\n"
+      "                          [0.1]\n"
+      "      --sv-jacobian full|linear\n"
+      "                          full: the 6 x n geometric Jacobian (the report's filter);\n"
+      "                          linear: only its 3 x n linear-velocity rows [full]\n"
       "      --bin nearest|tolerance\n"
       "                          nearest: each tip in its closest (d, z) cell; tolerance: cells\n"
       "                          with |z - Z| < tol and |d - D| < tol (the report's) [nearest]\n"
@@ -76,7 +79,7 @@ void usage(FILE* out) {
 GridAxis axis_of(const cli::Range& r) { return GridAxis{r.start, r.step, r.count()}; }
 
 enum Opt {
-  kRobot = 1000, kLimits, kBase, kTip, kKind, kD, kZ, kPhi, kGamma, kDq, kMargin, kMeshJoints, kSvMin,
+  kRobot = 1000, kLimits, kBase, kTip, kKind, kD, kZ, kPhi, kGamma, kDq, kMargin, kMeshJoints, kSvMin, kSvJacobian,
   kBin, kTol, kLp, kNoCart, kKeep, kThreads, kShard, kMerge, kMaxMem, kVersion
 };
 
@@ -89,7 +92,7 @@ int body(int argc, char** argv) {
       {"gamma", required_argument, nullptr, kGamma},     {"dq", required_argument, nullptr, kDq},
       {"joint-margin", required_argument, nullptr, kMargin},
       {"mesh-joints", required_argument, nullptr, kMeshJoints},
-      {"sv-min", required_argument, nullptr, kSvMin},    {"bin", required_argument, nullptr, kBin},
+      {"sv-min", required_argument, nullptr, kSvMin},    {"sv-jacobian", required_argument, nullptr, kSvJacobian},    {"bin", required_argument, nullptr, kBin},
       {"tol", required_argument, nullptr, kTol},         {"lp", required_argument, nullptr, kLp},
       {"no-cartesian-limit", no_argument, nullptr, kNoCart},
       {"keep", required_argument, nullptr, kKeep},       {"threads", required_argument, nullptr, kThreads},
@@ -136,6 +139,11 @@ int body(int argc, char** argv) {
         }
         break;
       case kSvMin: opt.sv_min = cli::parse_double("--sv-min", arg); break;
+      case kSvJacobian:
+        if (arg == "full") opt.sv_jacobian = SvJacobian::full;
+        else if (arg == "linear") opt.sv_jacobian = SvJacobian::linear;
+        else throw usage_error("--sv-jacobian: '" + arg + "' is not full or linear");
+        break;
       case kBin:
         if (arg == "nearest") opt.bin = Binning::nearest;
         else if (arg == "tolerance") opt.bin = Binning::tolerance;

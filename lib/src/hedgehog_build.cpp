@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
@@ -21,6 +22,8 @@
 namespace throwkit {
 
 const char* lp_name(HedgehogLp lp) { return lp == HedgehogLp::pinv ? "pinv" : "full"; }
+
+const char* sv_jacobian_name(SvJacobian j) { return j == SvJacobian::full ? "full" : "linear"; }
 
 std::vector<int32_t> Hedgehog::config_index() const {
   std::vector<int32_t> out(slot_mesh.size(), -1);
@@ -88,6 +91,7 @@ class CellWorker {
   CellWorker(const HedgehogSetup& setup, const HedgehogOptions& opt, const std::vector<DirFrame>& dirs)
       : setup_(setup), opt_(opt), dirs_(dirs), n_(setup.chain.dof()), K_(opt.keep), lp_(setup.chain.dof()) {
     Jv_.resize(3, n_);
+    J_.resize(6, n_);
     cand_.resize(kBlock);
     ub_.resize(kBlock);
     sp_.resize(kBlock);
@@ -123,11 +127,22 @@ class CellWorker {
     double q[kMaxDof];
     setup_.mesh.config(mesh, q);
     Eigen::Vector3d p;
-    setup_.chain.linear_jacobian(q, p, Jv_);
-    const Eigen::Matrix3d G = Jv_ * Jv_.transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(G, Eigen::EigenvaluesOnly);
-    if (std::sqrt(std::max(es.eigenvalues()(0), 0.0)) < opt_.sv_min) return false;
+    if (opt_.sv_jacobian == SvJacobian::full) {
+      setup_.chain.jacobian(q, p, J_);
+      Jv_ = J_.topRows<3>();
+      // sigma_min(J) >= sv_min  <=>  J J^T - sv_min^2 I is positive definite (one 6x6 Cholesky).
+      const Eigen::Matrix<double, 6, 6> G = J_ * J_.transpose();
+      const double s2 = opt_.sv_min * opt_.sv_min;
+      if (Eigen::LLT<Eigen::Matrix<double, 6, 6>>(G - s2 * Eigen::Matrix<double, 6, 6>::Identity()).info() !=
+          Eigen::Success)
+        return false;
+    } else {
+      setup_.chain.linear_jacobian(q, p, Jv_);
+      const Eigen::Matrix3d G = Jv_ * Jv_.transpose();
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+      es.computeDirect(G, Eigen::EigenvaluesOnly);
+      if (std::sqrt(std::max(es.eigenvalues()(0), 0.0)) < opt_.sv_min) return false;
+    }
     const double a = std::atan2(p.y() - setup_.axis_point.y(), p.x() - setup_.axis_point.x());
     const double ca = std::cos(a), sa = std::sin(a);
     Eigen::Map<Eigen::Matrix<double, 3, Eigen::Dynamic>> Jr(c.Jr, 3, n_);
@@ -299,6 +314,7 @@ class CellWorker {
   const int n_, K_;
   double m_[kMaxDof], invm_[kMaxDof];
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jv_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J_;
   std::vector<Candidate> cand_;
   std::vector<double> ub_, sp_;
   std::vector<double> best_v_;

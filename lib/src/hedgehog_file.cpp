@@ -126,7 +126,7 @@ Metadata hedgehog_metadata(const HedgehogOptions& opt, const HedgehogSetup& setu
   add("dq", format_double(opt.dq));
   add("joint_margin", format_double(opt.joint_margin));
   add("sv_min", format_double(opt.sv_min));
-  add("sv_matrix", "Jv (3 x n linear-velocity Jacobian)");
+  add("sv_jacobian", sv_jacobian_name(opt.sv_jacobian));
   add("bin", binning_name(opt.bin));
   add("tol", format_double(opt.tol));
   add("keep", std::to_string(opt.keep));

@@ -24,6 +24,11 @@ class Progress;
 enum class HedgehogLp { pinv, full };
 const char* lp_name(HedgehogLp lp);
 
+//! Which Jacobian --sv-min tests: the 6 x n geometric Jacobian (the report's
+//! FilterBySingularValue; reproduces its configuration count) or only its 3 x n linear rows.
+enum class SvJacobian { full, linear };
+const char* sv_jacobian_name(SvJacobian j);
+
 //! Every option of a build (hedgehog-build's command line).
 struct HedgehogOptions {
   HedgehogGrid grid;               //!< key grid and kind
@@ -32,7 +37,8 @@ struct HedgehogOptions {
   double dq = 0.3;                 //!< mesh step [rad]
   double joint_margin = 0;         //!< the mesh stays this far inside every position limit [rad]
   std::vector<int> mesh_joints;    //!< chain joints to mesh (0-based); empty = select_mesh_joints
-  double sv_min = 0.1;             //!< drop configs whose Jv has a singular value below this [m/rad]
+  double sv_min = 0.1;             //!< drop configs whose Jacobian has a singular value below this
+  SvJacobian sv_jacobian = SvJacobian::full;  //!< the Jacobian sv_min is tested on
   HedgehogLp lp = HedgehogLp::full;
   bool cartesian_limit = true;     //!< cap vmax at the limits profile's Cartesian speed
   int keep = 1;                    //!< best configurations kept per cell (K)
