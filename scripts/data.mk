@@ -4,7 +4,7 @@
 # independent files and the shards of one hedgehog in parallel.
 #
 #   make data                       # everything into data/
-#   make data SHARDS=8 JOBS=8       # finer sharding (see docs/hedgehog.md)
+#   make data SHARDS=8 -j8          # finer sharding, shards in parallel (see docs/hedgehog.md)
 #   make -f scripts/data.mk BIN=build/bin data/hedgehog-fixed.tkb
 
 BIN    ?= build/bin

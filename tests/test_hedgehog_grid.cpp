@@ -99,7 +99,9 @@ TEST(Binning, NearestAndToleranceAgreeWithBruteForce) {
 
 TEST(Binning, OnePointAxes) {
   const GridAxis one{0.5, 0, 1};
-  EXPECT_EQ(bin_axis(one, 7.0, Binning::nearest, 0).first, 0);
+  const auto far = bin_axis(one, 7.0, Binning::nearest, 0.01);  // not "everything"
+  EXPECT_GT(far.first, far.second);
+  EXPECT_EQ(bin_axis(one, 0.505, Binning::nearest, 0.01).second, 0);
   EXPECT_EQ(bin_axis(one, 0.505, Binning::tolerance, 0.01).second, 0);
   const auto out = bin_axis(one, 0.52, Binning::tolerance, 0.01);
   EXPECT_GT(out.first, out.second);

@@ -17,8 +17,8 @@ std::string GridAxis::to_string() const {
 std::pair<int64_t, int64_t> bin_axis(const GridAxis& axis, double x, Binning bin, double tol) {
   const int64_t n = axis.count;
   if (!std::isfinite(x) || n < 1) return {1, 0};
-  if (bin == Binning::nearest) {
-    if (n == 1 || axis.step <= 0) return {0, 0};
+  // A one-point axis has no neighbour to be nearer to: both rules keep values within tol of it.
+  if (bin == Binning::nearest && n > 1 && axis.step > 0) {
     const double f = std::round((x - axis.start) / axis.step);
     if (f < 0 || f > static_cast<double>(n - 1)) return {1, 0};
     const int64_t i = static_cast<int64_t>(f);

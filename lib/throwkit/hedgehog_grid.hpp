@@ -20,8 +20,9 @@ struct GridAxis {
   std::string to_string() const;  //!< "START:STEP:STOP" with %.17g
 };
 
-//! nearest: the closest cell (values more than half a step outside the axis are dropped; a
-//! one-point axis takes everything); tolerance: every cell with |x - X_i| < tol (the report's).
+//! nearest: the closest cell (values more than half a step outside the axis are dropped);
+//! tolerance: every cell with |x - X_i| < tol (the report's). A one-point axis keeps values
+//! with |x - X_0| < tol under both rules (it has no step to be half of).
 enum class Binning { nearest, tolerance };
 const char* binning_name(Binning b);
 
