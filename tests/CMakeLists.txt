@@ -81,6 +81,9 @@ throwkit_test(test_speed_dual test_speed_dual.cpp)
 throwkit_test(test_hedgehog_build test_hedgehog_build.cpp)
 throwkit_cli_test(cli_hedgehog_build cli_hedgehog_build.sh)
 
+# Every tool: --help / --version and the one-line usage errors in the shared wording.
+throwkit_cli_test(cli_common cli_common.sh)
+
 if(THROWKIT_BENCHMARKS)
   find_package(benchmark REQUIRED)
   # throwkit_bench(NAME SOURCES...): a Google Benchmark program (not run by CTest).

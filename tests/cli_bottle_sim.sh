@@ -50,6 +50,23 @@ check short-bottle 3 "$SIM" --t-end 1 --height 0.1
 check negative-gravity 3 "$SIM" --t-end 1 --gravity -9.81
 check below-floor 3 "$SIM" --floor 0
 check unwritable 3 "$SIM" --t-end 0.1 --trajectory "$TMP/no/such/dir/t.csv"
+grep -qF "$TMP/no/such/dir/t.csv: cannot create" "$TMP/err" || { echo "FAIL unwritable message: $(cat "$TMP/err")"; fail=1; }
+# NaN / inf / overflowing numbers are invalid values here (exit 3, as --help says).
+for bad in "--dt nan" "--rtol inf" "--atol -inf" "--t-end inf" "--force 1,nan" "--force-duration inf" \
+           "--upright-tol nandeg" "--gravity 1e400" "--state 0,0,0,0,infdeg,0" "--max-time nan"; do
+  # shellcheck disable=SC2086
+  check "$bad" 3 "$SIM" --floor -1 $bad
+done
+# A run that fails leaves no --trajectory file and no temp file, and no stdout record.
+mkdir "$TMP/traj"
+for bad in "--dt 0" "--m1 nan" "--floor 0"; do
+  # shellcheck disable=SC2086
+  check "$bad with --trajectory" 3 "$SIM" --t-end 0.1 $bad --trajectory "$TMP/traj/t.csv"
+  [ -z "$(ls -A "$TMP/traj")" ] || { echo "FAIL $bad left $(ls -A "$TMP/traj")"; fail=1; }
+  [ ! -s "$TMP/out" ] || { echo "FAIL $bad wrote to stdout"; fail=1; }
+done
+check traj-ok 0 "$SIM" --t-end 0.05 --quiet --trajectory "$TMP/traj/t.csv"
+[ "$(ls -A "$TMP/traj")" = "t.csv" ] || { echo "FAIL trajectory folder holds $(ls -A "$TMP/traj")"; fail=1; }
 
 # Fig. 4.6: without force θ̇ stays -5 exactly; with 1 N on node 1, RK4 and Dormand-Prince agree.
 check fig46-free 0 "$SIM" --t-end 0.7 --quiet

@@ -28,6 +28,13 @@ expect_error 2 --land-vz -2:0.05:-5                 # STOP < START
 expect_error 2 --land-vr nan:0.05:1                 # NaN
 expect_error 2 --land-vz -5:nan:-2
 expect_error 2 --horizon nan
+expect_error 2 --horizon inf                        # inf
+expect_error 2 --gravity -inf
+expect_error 2 --drag nan
+expect_error 2 --vmax inf
+expect_error 2 --land-vr 1e400:0.05:2               # overflows a double
+expect_error 2 --dz-range nan:1
+expect_error 2 --pitch-range 0:infdeg
 expect_error 2 --horizon 0                          # horizon <= 0
 expect_error 2 --horizon -1
 expect_error 2 --dt 0

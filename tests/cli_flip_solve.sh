@@ -43,6 +43,51 @@ run 2 --grid 2 --grid-step 0; one_line_error "grid step 0"
 run 3 --q 0,0,0,0,0,1,0; one_line_error "q4 out of limits"
 grep -q 'q4' "$T/err" || fail "out-of-limit message does not name q4"
 run 3 --q "$FEAS" --urdf "$T/missing.urdf"; one_line_error "missing urdf"
+# Bad robot model and limits profile files: exit 3, one line naming the file, nothing written.
+# bad_file PATTERN ARGS...: exit 3, the message names the file, no -o / --flipset output.
+bad_file() {
+  local pattern=$1; shift
+  run 3 --q "$FEAS" --no-cartesian-limit -o "$T/bad.csv" --flipset "$T/bad.tkb" "$@"; one_line_error "$*"
+  grep -q "^flip-solve: $pattern" "$T/err" || fail "$*: message '$(cat "$T/err")' lacks '$pattern'"
+  [ ! -e "$T/bad.csv" ] && [ ! -e "$T/bad.tkb" ] || fail "$*: wrote output"
+  ls "$T" | grep -q '\.tmp\.' && fail "$*: left a temp file"
+}
+echo "<robot name='broken'><link" >"$T/bad.urdf"
+bad_file "$T/bad.urdf: not a valid URDF" --urdf "$T/bad.urdf"
+head -c 300 "$SHARE/robots/panda.urdf" >"$T/trunc.urdf"
+bad_file "$T/trunc.urdf: not a valid URDF" --robot "$T/trunc.urdf"
+mkdir "$T/dir"
+bad_file "$T/dir: is a directory, not a URDF" --urdf "$T/dir"
+bad_file "$T/nope.limits: cannot open limits profile" --limits "$T/nope.limits"
+echo "garbage" >"$T/garbage.limits"
+bad_file "$T/garbage.limits: line 1: expected 'key = value'" --limits "$T/garbage.limits"
+echo "cartesian_speed_max = inf" >"$T/inf.limits"
+bad_file "$T/inf.limits: line 1: cartesian_speed_max: 'inf' is not a finite number" --limits "$T/inf.limits"
+head -c 64 /bin/sh >"$T/binary.limits"
+bad_file "$T/binary.limits: line 1: not a text file" --limits "$T/binary.limits"
+bad_file "$T/dir: is a directory, not a limits profile" --limits "$T/dir"
+bad_file "$SHARE/robots/panda.limits: not a valid URDF" --urdf "$SHARE/robots/panda.limits"
+bad_file "$SHARE/robots/panda.urdf: unknown link 'nope'" --tip-link nope
+# A profile naming no chain ends and no --base-link/--tip-link: usage error.
+echo "cartesian_speed_max = 1.7" >"$T/nolinks.limits"
+run 2 --q "$FEAS" --limits "$T/nolinks.limits"; one_line_error "profile without links"
+run 0 --q "$FEAS" --no-cartesian-limit --limits "$T/nolinks.limits" --base panda_link0 --tip panda_grasptarget
+# NaN / inf / overflowing numbers on the command line: exit 2.
+for bad in "--land-z nan" "--land-x inf" "--land-pitch nandeg" "--vz-tol inf" "--grid-step nan" \
+           "--cart-speed-max -inf" "--m1 nan" "--release-force 1,inf" "--max-axis-tilt 1e400" \
+           "--vz-grid 1e3" "--threads 0"; do
+  # shellcheck disable=SC2086
+  run 2 --q "$FEAS" $bad; one_line_error "$bad"
+done
+# An unwritable -o folder: exit 4 (write failure), nothing written, no FLIPSET either.
+run 4 --q "$FEAS" --no-cartesian-limit -o "$T/no/such/dir/x.csv" --flipset "$T/w.tkb"
+one_line_error "unwritable -o"
+grep -qF "$T/no/such/dir/x.csv: cannot create" "$T/err" || fail "unwritable -o: $(cat "$T/err")"
+[ ! -e "$T/w.tkb" ] || fail "unwritable -o left the FLIPSET"
+run 4 --q "$FEAS" --no-cartesian-limit -o "$T/w.csv" --flipset "$T/no/such/dir/x.tkb"
+one_line_error "unwritable --flipset"
+[ ! -e "$T/w.csv" ] || fail "unwritable --flipset left the CSV"
+ls "$T" | grep -q '\.tmp\.' && fail "unwritable outputs left a temp file"
 
 # Infeasible: exit 1, reason, nothing written.
 run 1 --q "$FEAS" -o "$T/none.csv" --flipset "$T/none.tkb"; one_line_error "Cartesian limit"

@@ -76,6 +76,47 @@ expect 3 "$T/x.tkb" "sv_min" -- --merge "$T/s1.tkb" "$T/s2.tkb" "$T/odd.tkb" -o 
 "$HB" "${SMALL[@]}" --shard 3/3 --lp pinv -o "$T/odd.tkb" || ko "odd shard"
 expect 3 "$T/x.tkb" "'lp'" -- --merge "$T/s1.tkb" "$T/s2.tkb" "$T/odd.tkb" -o "$T/x.tkb"
 expect 3 "$T/x.tkb" "info: " -- --merge "$T/info" -o "$T/x.tkb"
+# Bad --merge inputs: missing, not a .tkb, truncated, one corrupted byte, another kind, a folder.
+expect 3 "$T/x.tkb" "nope.tkb: cannot open" -- --merge "$T/nope.tkb" -o "$T/x.tkb"
+printf 'garbage\n' >"$T/garbage.tkb"
+expect 3 "$T/x.tkb" "garbage.tkb: not a throwkit file" -- --merge "$T/garbage.tkb" -o "$T/x.tkb"
+head -c 2000 "$T/s1.tkb" >"$T/trunc.tkb"
+expect 3 "$T/x.tkb" "trunc.tkb: truncated" -- --merge "$T/trunc.tkb" "$T/s2.tkb" "$T/s3.tkb" -o "$T/x.tkb"
+cp "$T/s1.tkb" "$T/corrupt.tkb"
+printf '\x5a' | dd of="$T/corrupt.tkb" bs=1 seek=3000 conv=notrunc 2>/dev/null
+expect 3 "$T/x.tkb" "corrupt.tkb: checksum mismatch" -- --merge "$T/corrupt.tkb" "$T/s2.tkb" "$T/s3.tkb" -o "$T/x.tkb"
+"$BIN/make_sample_tkb" "$T/brt.tkb" || ko "make_sample_tkb"
+expect 3 "$T/x.tkb" "brt.tkb: is a BRT file, need a HEDGEHOG file" -- --merge "$T/brt.tkb" -o "$T/x.tkb"
+mkdir "$T/dir.tkb"
+expect 3 "$T/x.tkb" "dir.tkb: is a directory" -- --merge "$T/dir.tkb" -o "$T/x.tkb"
+# Bad robot model and limits profile files.
+head -c 300 "$SHARE/robots/panda.urdf" >"$T/trunc.urdf"
+expect 3 "$T/x.tkb" "trunc.urdf: not a valid URDF" -- "${SMALL[@]}" --robot "$T/trunc.urdf" -o "$T/x.tkb"
+expect 3 "$T/x.tkb" "s1.tkb: not a valid URDF" -- "${SMALL[@]}" --urdf "$T/s1.tkb" -o "$T/x.tkb"
+expect 3 "$T/x.tkb" "dir.tkb: is a directory, not a URDF" -- "${SMALL[@]}" --robot "$T/dir.tkb" -o "$T/x.tkb"
+expect 3 "$T/x.tkb" "nope.limits: cannot open limits profile" -- "${SMALL[@]}" --limits "$T/nope.limits" -o "$T/x.tkb"
+echo "garbage" >"$T/garbage.limits"
+expect 3 "$T/x.tkb" "garbage.limits: line 1: expected 'key = value'" -- "${SMALL[@]}" --limits "$T/garbage.limits" -o "$T/x.tkb"
+echo "cartesian_speed_max = nan" >"$T/nan.limits"
+expect 3 "$T/x.tkb" "nan.limits: line 1: cartesian_speed_max: 'nan' is not a finite number" -- "${SMALL[@]}" --limits "$T/nan.limits" -o "$T/x.tkb"
+expect 3 "$T/x.tkb" "s1.tkb: line 1: not a text file" -- "${SMALL[@]}" --limits "$T/s1.tkb" -o "$T/x.tkb"
+expect 3 "$T/x.tkb" "dir.tkb: is a directory, not a limits profile" -- "${SMALL[@]}" --limits "$T/dir.tkb" -o "$T/x.tkb"
+echo "cartesian_speed_max = 1.7" >"$T/nolinks.limits"
+expect 2 "$T/x.tkb" "no --base/--tip given and the limits profile .*nolinks.limits names none" -- "${SMALL[@]}" --limits "$T/nolinks.limits" -o "$T/x.tkb"
+# NaN / inf / overflowing numbers on the command line: exit 2.
+expect 2 "$T/x.tkb" "--dq: 'nan' is not a finite number" -- "${SMALL[@]}" --dq nan -o "$T/x.tkb"
+expect 2 "$T/x.tkb" "--tol: 'inf' is not a finite number" -- "${SMALL[@]}" --tol inf -o "$T/x.tkb"
+expect 2 "$T/x.tkb" "--sv-min" -- "${SMALL[@]}" --sv-min -inf -o "$T/x.tkb"
+expect 2 "$T/x.tkb" "--z" -- "${SMALL[@]}" --z 0:nan:1 -o "$T/x.tkb"
+expect 2 "$T/x.tkb" "--gamma" -- "${SMALL[@]}" --gamma 20:5:1e400deg -o "$T/x.tkb"
+expect 2 "$T/x.tkb" "--joint-margin" -- "${SMALL[@]}" --joint-margin nan -o "$T/x.tkb"
+expect 2 "$T/x.tkb" "--max-memory" -- "${SMALL[@]}" --max-memory infG -o "$T/x.tkb"
+expect 2 "$T/x.tkb" "--keep" -- "${SMALL[@]}" --keep 0 -o "$T/x.tkb"
+expect 2 "$T/x.tkb" "--threads" -- "${SMALL[@]}" --threads 1.5 -o "$T/x.tkb"
+# The chain-end aliases shared with flip-solve build the same hedgehog.
+"$HB" "${SMALL[@]}" --urdf "$SHARE/robots/panda.urdf" --base-link panda_link0 --tip-link panda_grasptarget \
+  -o "$T/alias.tkb" || ko "build with --urdf/--base-link/--tip-link"
+cmp -s <("$BIN/tk-dump" "$T/h.tkb" vmax) <("$BIN/tk-dump" "$T/alias.tkb" vmax) || ko "alias build differs"
 # Nothing in the grid: exit 1 (ran fine, no solution), nothing written.
 expect 1 "$T/x.tkb" "no configuration" -- "${SMALL[@]}" --z 5:0.1:6 -o "$T/x.tkb"
 

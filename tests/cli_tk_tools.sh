@@ -48,6 +48,18 @@ grep -qx 'kind HEDGEHOG' "$tmp/info" || fail "tk-info skipped the file after the
 grep -qxF "tk-info: $tmp/missing.tkb: cannot open: No such file or directory" "$tmp/err" || fail "missing: $(cat "$tmp/err")"
 grep -qxF "tk-info: $tmp/garbage.bad.tkb: not a throwkit file (no THROWKIT magic)" "$tmp/err" || fail "garbage: $(cat "$tmp/err")"
 grep -q "^tk-info: $tmp/trunc.bad.tkb: truncated" "$tmp/err" || fail "truncated: $(cat "$tmp/err")"
+# One corrupted payload byte, a folder, empty input: one line each, exit 3.
+cp "$tmp/s.tkb" "$tmp/corrupt.bad.tkb"
+printf '\x7e' | dd of="$tmp/corrupt.bad.tkb" bs=1 seek=$(($(stat -c %s "$tmp/s.tkb") - 100)) conv=notrunc 2>/dev/null
+mkdir "$tmp/dir.bad.tkb"
+"$info" "$tmp/corrupt.bad.tkb" "$tmp/dir.bad.tkb" >"$tmp/info" 2>"$tmp/err"
+st=$?
+[ $st -eq 3 ] || fail "tk-info corrupted / folder: exit $st, want 3"
+[ "$(wc -l <"$tmp/err")" -eq 2 ] || fail "tk-info stderr is not 2 lines: $(cat "$tmp/err")"
+grep -q "^tk-info: $tmp/corrupt.bad.tkb: checksum mismatch" "$tmp/err" || fail "corrupted: $(cat "$tmp/err")"
+grep -q "^tk-info: $tmp/dir.bad.tkb: is a directory" "$tmp/err" || fail "folder: $(cat "$tmp/err")"
+"$info" - </dev/null >/dev/null 2>"$tmp/err"; st=$?
+[ $st -eq 3 ] && grep -qx "tk-info: -: empty file, not a throwkit file" "$tmp/err" || fail "tk-info empty stdin: $st $(cat "$tmp/err")"
 "$info" - <"$tmp/s.tkb" | grep -qx 'file -' || fail "tk-info - (stdin)"
 "$info" - <"$tmp/s.tkb" | grep -qx 'array table f64 \[5, 3\] columns a,b,c' || fail "tk-info - arrays"
 
@@ -137,10 +149,16 @@ dump_error 3 "$tmp/garbage.bad.tkb: not a throwkit file" "$tmp/garbage.bad.tkb" 
 dump_error 3 "$tmp/trunc.bad.tkb: truncated" "$tmp/trunc.bad.tkb" table
 dump_error 3 "$tmp/s.tkb: missing array 'nope'" "$tmp/s.tkb" nope -o out.csv
 dump_error 3 "$tmp/trunc.bad.tkb: truncated" "$tmp/trunc.bad.tkb" table --npy -o out.npy
+dump_error 3 "$tmp/corrupt.bad.tkb: checksum mismatch" "$tmp/corrupt.bad.tkb" table -o out.csv
+dump_error 3 "$tmp/corrupt.bad.tkb: checksum mismatch" "$tmp/corrupt.bad.tkb" table --npy -o out.npy
+dump_error 3 "$tmp/dir.bad.tkb: is a directory" "$tmp/dir.bad.tkb" table -o out.csv
+dump_error 3 "$tmp/garbage.bad.tkb: not a throwkit file" "$tmp/garbage.bad.tkb" table --npy -o out.npy
+dump_error 3 "-: empty file" - table -o out.csv </dev/null
 dump_error 2 "need FILE and ARRAY" "$tmp/s.tkb"
 dump_error 2 "--npy needs -o" "$tmp/s.tkb" table --npy
 dump_error 2 "--csv and --npy" "$tmp/s.tkb" table --npy --csv -o x
 dump_error 2 "unknown option" "$tmp/s.tkb" table --bogus
+dump_error 2 "unexpected\\|need FILE and ARRAY" "$tmp/s.tkb" table extra -o out.csv
 dump_error 4 "$tmp/e/no/dir/t.csv: cannot create" "$tmp/s.tkb" table -o "$tmp/e/no/dir/t.csv"
 "$dump" --help | grep -q '^Usage: tk-dump' || fail "tk-dump --help"
 "$dump" --version | grep -q '^tk-dump (throwkit ' || fail "tk-dump --version"

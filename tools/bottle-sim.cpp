@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "throwkit/atomic_file.hpp"
 #include "throwkit/bottle.hpp"
 #include "throwkit/cli.hpp"
 #include "throwkit/error.hpp"
@@ -56,11 +57,12 @@ void usage(FILE* out) {
       "      --format F           csv or jsonl [csv]\n"
       "  -q, --quiet              no summary line on stderr\n"
       "  -h, --help               this help\n"
-      "  -V, --version            version\n\n"
+      "  -V, --version            print the version\n\n"
       "Output columns: t,x,y,theta,vx,vy,omega,com_x,com_y,energy,work,event,steps,outcome,tilt,\n"
       "contact,omega_after (event t_end|landed|max_time; outcome, tilt [rad], contact base|top and\n"
       "omega_after [rad/s, about the contact corner] only when landed). Exit 0 ok, 1 no landing\n"
-      "within --max-time, 2 usage, 3 invalid values, 4 internal error.\n\n"
+      "within --max-time, 2 usage, 3 invalid values (NaN / inf numbers included) or unwritable\n"
+      "--trajectory folder, 4 internal error. On an error no --trajectory file is written.\n\n"
       "Example (report Fig. 4.6 with 1 N on node 1 for 20 ms):\n"
       "  bottle-sim --state 0,0,0.1,2.0,-2.49,-5.0 --force 1,0 --t-end 0.7\n");
 }
@@ -108,25 +110,21 @@ std::vector<double> list(const std::string& opt, const std::string& text, size_t
   return v;
 }
 
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using cli::format_double;
 
+// CSV of the flight, one row per recorded step, written atomically (no partial file on error).
 void write_trajectory(const std::string& path, const BottleParams& p, const BottleSimResult& r) {
-  FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw file_error(path, std::string("cannot open for writing: ") + std::strerror(errno));
-  std::fprintf(f, "t,x,y,theta,vx,vy,omega,com_x,com_y,energy\n");
-  for (const auto& row : r.rows) {
-    const BottleState& s = row.state;
-    const Eigen::Vector2d c = bottle_com(p, s);
-    std::fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", row.t, s.x, s.y,
-                 s.theta, s.vx, s.vy, s.omega, c.x(), c.y(), bottle_energy(p, s));
-  }
-  const bool bad = std::ferror(f) != 0;
-  if (std::fclose(f) != 0 || bad)
-    throw internal_error(path + ": write failed: " + std::strerror(errno));
+  write_file_atomic(path, [&](const ByteSink& sink) {
+    TextOut out(sink);
+    out.text("t,x,y,theta,vx,vy,omega,com_x,com_y,energy\n");
+    for (const auto& row : r.rows) {
+      const BottleState& s = row.state;
+      const Eigen::Vector2d c = bottle_com(p, s);
+      for (double v : {row.t, s.x, s.y, s.theta, s.vx, s.vy, s.omega, c.x(), c.y()}) out.text(format_double(v) + ',');
+      out.text(format_double(bottle_energy(p, s)) + '\n');
+    }
+    out.flush();
+  });
 }
 
 int body(int argc, char** argv) {
@@ -172,9 +170,8 @@ int body(int argc, char** argv) {
   bool tilt_model = false, jsonl = false, quiet = false;
   std::string trajectory;
 
-  opterr = 0;
   int c;
-  while ((c = getopt_long(argc, argv, ":qhV", opts, nullptr)) != -1) {
+  while ((c = cli::next_option(argc, argv, "qhV", opts)) != -1) {
     const std::string arg = optarg ? optarg : "";
     switch (c) {
       case kM1: p.m1 = number("--m1", arg); break;
@@ -221,14 +218,21 @@ int body(int argc, char** argv) {
       case 'q': quiet = true; break;
       case 'h': usage(stdout); return 0;
       case 'V': std::printf("bottle-sim (%s)\n", cli::version()); return 0;
-      case ':': throw usage_error(std::string(argv[optind - 1]) + ": missing value");
-      default: throw usage_error(std::string("unknown option '") + argv[optind - 1] + "' (see --help)");
     }
   }
-  if (optind < argc) throw usage_error(std::string("unexpected argument '") + argv[optind] + "'");
+  cli::no_more_arguments(argc, argv);
   if (!(upright_tol >= 0 && upright_tol <= M_PI))
     throw input_error("--upright-tol must be in [0, 180deg]");
 
+  if (!trajectory.empty()) {
+    // Refuse before simulating. An unwritable --trajectory is exit 3 here (documented, tested),
+    // where the other tools report an unwritable output as a write failure (exit 4).
+    try {
+      require_writable_folder(trajectory);
+    } catch (const Error& e) {
+      throw Error(Exit::bad_input, e.what());
+    }
+  }
   o.record = !trajectory.empty();
   const BottleSimResult r = bottle_simulate(p, s0, f, o);
   if (!trajectory.empty()) write_trajectory(trajectory, p, r);
@@ -249,21 +253,21 @@ int body(int argc, char** argv) {
   const std::string contact = landed ? (land.base_contact ? "base" : "top") : "";
   if (jsonl) {
     std::string line = "{";
-    for (const auto& [k, v] : nums) line += std::string("\"") + k + "\":" + g17(v) + ",";
+    for (const auto& [k, v] : nums) line += std::string("\"") + k + "\":" + format_double(v) + ",";
     line += std::string("\"event\":\"") + to_string(r.event) + "\",\"steps\":" + std::to_string(r.steps);
     if (landed)
-      line += ",\"outcome\":\"" + outcome + "\",\"tilt\":" + g17(land.tilt) + ",\"contact\":\"" +
-              contact + "\",\"omega_after\":" + g17(land.omega_after);
+      line += ",\"outcome\":\"" + outcome + "\",\"tilt\":" + format_double(land.tilt) + ",\"contact\":\"" +
+              contact + "\",\"omega_after\":" + format_double(land.omega_after);
     else
       line += ",\"outcome\":null,\"tilt\":null,\"contact\":null,\"omega_after\":null";
     std::printf("%s}\n", line.c_str());
   } else {
     std::printf("t,x,y,theta,vx,vy,omega,com_x,com_y,energy,work,event,steps,outcome,tilt,contact,"
                 "omega_after\n");
-    for (const auto& kv : nums) std::printf("%s,", g17(kv.second).c_str());
+    for (const auto& kv : nums) std::printf("%s,", format_double(kv.second).c_str());
     std::printf("%s,%ld,%s,%s,%s,%s\n", to_string(r.event), r.steps, outcome.c_str(),
-                landed ? g17(land.tilt).c_str() : "", contact.c_str(),
-                landed ? g17(land.omega_after).c_str() : "");
+                landed ? format_double(land.tilt).c_str() : "", contact.c_str(),
+                landed ? format_double(land.omega_after).c_str() : "");
   }
   if (!quiet) {
     if (landed)

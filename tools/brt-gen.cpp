@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "throwkit/atomic_file.hpp"
 #include "throwkit/brt.hpp"
 #include "throwkit/cli.hpp"
 #include "throwkit/error.hpp"
@@ -74,9 +75,8 @@ int body(int argc, char** argv) {
   brt::Params p;
   std::string output;
   bool quiet = false;
-  opterr = 0;  // our own one-line messages
   int c;
-  while ((c = getopt_long(argc, argv, ":o:qhV", longopts, nullptr)) != -1) {
+  while ((c = cli::next_option(argc, argv, "o:qhV", longopts)) != -1) {
     const std::string arg = optarg ? optarg : "";
     switch (c) {
       case 'o': output = arg; break;
@@ -93,14 +93,12 @@ int body(int argc, char** argv) {
       case 'q': quiet = true; break;
       case 'h': usage(stdout); return 0;
       case 'V': std::printf("brt-gen (%s)\n", cli::version()); return 0;
-      case ':': throw usage_error(std::string("option '") + argv[optind - 1] + "' needs a value");
-      default: throw usage_error(std::string("unknown option '") + argv[optind - 1] +
-                                 "' (see brt-gen --help)");
     }
   }
-  if (optind < argc) throw usage_error(std::string("unexpected argument '") + argv[optind] + "'");
-  if (output.empty()) throw usage_error("missing -o FILE (see brt-gen --help)");
+  cli::no_more_arguments(argc, argv);
+  if (output.empty()) throw usage_error("missing -o FILE (see --help)");
 
+  throwkit::require_writable_folder(output);  // before the work, not after it
   const brt::Result r = brt::generate(p);  // validates and checks memory before any work
   if (r.rows == 0) {
     std::fprintf(stderr, "brt-gen: no state passes the filters (%ld generated); nothing written\n",

@@ -63,9 +63,10 @@ void usage(std::FILE* out) {
       "      --point-mass         report's flight model: the gripped point flies the parabola\n"
       "                           (default: the bottle's centre of mass does, as in bottle-sim)\n"
       "Robot:\n"
-      "      --urdf FILE          robot model [share/robots/panda.urdf]\n"
+      "      --urdf FILE          robot model (alias --robot) [share/robots/panda.urdf]\n"
       "      --limits FILE        limits profile [share/robots/panda.limits]\n"
-      "      --base-link L, --tip-link L  chain ends [from the limits profile]\n"
+      "      --base-link L, --tip-link L  chain ends (aliases --base, --tip) [from the limits\n"
+      "                           profile]\n"
       "Output:\n"
       "  -o, --output FILE        CSV file [stdout]\n"
       "      --flipset FILE       also write a FLIPSET .tkb file (docs/FORMAT.md)\n"
@@ -83,20 +84,29 @@ void usage(std::FILE* out) {
       out);
 }
 
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+using cli::format_double;
 
 std::string join(const std::vector<double>& v) {
   std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + num(v[i]);
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + format_double(v[i]);
   return s;
 }
 
 Eigen::VectorXd to_vec(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+// The CSV of the feasible flips: header line, then one %.17g row per flip, written atomically.
+void write_csv(const std::string& path, int n, const std::vector<FlipSolution>& sols) {
+  write_file_atomic(path, [&](const ByteSink& sink) {
+    TextOut out(sink);
+    const auto cols = flip_columns(n);
+    for (size_t i = 0; i < cols.size(); ++i) out.text((i ? "," : "") + cols[i]);
+    out.text("\n");
+    for (const auto& s : sols)
+      if (s.feasible) out.text(join(flip_row(s)) + '\n');
+    out.flush();
+  });
 }
 
 int body(int argc, char** argv) {
@@ -123,6 +133,8 @@ int body(int argc, char** argv) {
       {"height", required_argument, nullptr, kHeight}, {"radius", required_argument, nullptr, kRadius},
       {"gravity", required_argument, nullptr, kGravity}, {"bottle-axis", required_argument, nullptr, kAxis},
       {"max-axis-tilt", required_argument, nullptr, kTilt}, {"urdf", required_argument, nullptr, kUrdf},
+      {"robot", required_argument, nullptr, kUrdf}, {"base", required_argument, nullptr, kBaseLink},
+      {"tip", required_argument, nullptr, kTipLink},
       {"limits", required_argument, nullptr, kLimits}, {"base-link", required_argument, nullptr, kBaseLink},
       {"tip-link", required_argument, nullptr, kTipLink}, {"flipset", required_argument, nullptr, kFlipset},
       {"point-mass", no_argument, nullptr, kPointMass},
@@ -134,7 +146,7 @@ int body(int argc, char** argv) {
   bool have_q = false, have_base_q = false;
   std::vector<int> grid;
   double grid_step = 0.1;
-  std::string urdf = default_robot_urdf(), limits = default_limits_profile(), base_link, tip_link;
+  std::string urdf, limits, base_link, tip_link;
   std::string output = "-", flipset;
   bool quiet = false, impulse = false;
   std::optional<double> cart_v, cart_w;
@@ -145,9 +157,8 @@ int body(int argc, char** argv) {
   int threads = 1;
   std::string lp_name = "pinv", solver_name = "closed", turn_name = "auto", axis_name = "z";
 
-  opterr = 0;
   int c;
-  while ((c = getopt_long(argc, argv, ":o:qhV", longopts, nullptr)) != -1) {
+  while ((c = cli::next_option(argc, argv, "o:qhV", longopts)) != -1) {
     const std::string arg = optarg ? optarg : "";
     switch (c) {
       case kQ: q_one = cli::parse_list("--q", arg); have_q = true; break;
@@ -200,13 +211,10 @@ int body(int argc, char** argv) {
       case 'q': quiet = true; break;
       case 'h': usage(stdout); return 0;
       case 'V': std::printf("flip-solve (%s)\n", cli::version()); return 0;
-      case ':': throw usage_error(std::string("option '") + argv[optind - 1] + "' needs a value");
-      default:
-        throw usage_error(std::string("unknown option '") + argv[optind - 1] + "' (see flip-solve --help)");
     }
   }
-  if (optind < argc) throw usage_error(std::string("unexpected argument '") + argv[optind] + "'");
-  if (have_q == !grid.empty()) throw usage_error("give exactly one of --q and --grid (see flip-solve --help)");
+  cli::no_more_arguments(argc, argv);
+  if (have_q == !grid.empty()) throw usage_error("give exactly one of --q and --grid (see --help)");
   if (lp_name == "pinv") o.lp = FlipLp::pinv;
   else if (lp_name == "full") o.lp = FlipLp::full;
   else throw usage_error("--lp: '" + lp_name + "' is not pinv or full");
@@ -227,10 +235,11 @@ int body(int argc, char** argv) {
   }
   if (impulse) o.release_force = force;
 
-  const LimitsProfile prof = LimitsProfile::load(limits);
-  if (base_link.empty()) base_link = prof.base_link.empty() ? "panda_link0" : prof.base_link;
-  if (tip_link.empty()) tip_link = prof.tip_link.empty() ? "panda_grasptarget" : prof.tip_link;
-  const RobotModel robot = RobotModel::load(urdf, base_link, tip_link);
+  for (const std::string* path : {&output, &flipset})  // refuse before solving, not after
+    if (!path->empty()) require_writable_folder(*path);
+  const RobotSetup loaded = load_robot_with_profile(urdf, limits, base_link, tip_link);
+  const RobotModel& robot = loaded.robot;
+  const LimitsProfile& prof = loaded.profile;
   const int n = robot.dof();
   o.cart_speed_max = cart_v ? *cart_v : prof.cart_speed_max;
   o.cart_rot_speed_max = cart_w ? *cart_w : prof.cart_rot_speed_max;
@@ -269,61 +278,52 @@ int body(int argc, char** argv) {
         {"command", cli::command_line(argc, argv)},
         {"urdf", robot.urdf_path()},
         {"robot_sha256", robot.urdf_sha256()},
-        {"base_link", base_link},
-        {"tip_link", tip_link},
-        {"limits", limits},
+        {"base_link", robot.base_link()},
+        {"tip_link", robot.tip_link()},
+        {"limits", loaded.limits_path},
         {"configurations_mode", have_q ? "q" : "grid"},
         {"lp", lp_name},
         {"pinv_solver", solver_name},
         {"cart_speed_limit", o.cart_speed_limit ? "1" : "0"},
         {"cart_rot_limit", o.cart_rot_limit ? "1" : "0"},
-        {"cart_speed_max", num(o.cart_speed_max)},
-        {"cart_rot_speed_max", num(o.cart_rot_speed_max)},
-        {"land_z", num(o.land_z)},
-        {"land_pitch", num(o.land_pitch)},
-        {"land_x", o.land_x ? num(*o.land_x) : "free"},
+        {"cart_speed_max", format_double(o.cart_speed_max)},
+        {"cart_rot_speed_max", format_double(o.cart_rot_speed_max)},
+        {"land_z", format_double(o.land_z)},
+        {"land_pitch", format_double(o.land_pitch)},
+        {"land_x", o.land_x ? format_double(*o.land_x) : "free"},
         {"turn", turn_name},
-        {"grip_height", num(o.grip_height())},
+        {"grip_height", format_double(o.grip_height())},
         {"release_impulse", impulse ? "1" : "0"},
         {"release_force", join({force.fx, force.fy})},
-        {"release_duration", num(force.duration)},
+        {"release_duration", format_double(force.duration)},
         {"release_node", std::to_string(force.node)},
-        {"bottle", "m1=" + num(o.bottle.m1) + " m2=" + num(o.bottle.m2) + " length=" + num(o.bottle.length) +
-                       " height=" + num(o.bottle.height) + " radius=" + num(o.bottle.radius)},
-        {"gravity", num(o.bottle.gravity)},
+        {"bottle", "m1=" + format_double(o.bottle.m1) + " m2=" + format_double(o.bottle.m2) +
+                       " length=" + format_double(o.bottle.length) +
+                       " height=" + format_double(o.bottle.height) + " radius=" + format_double(o.bottle.radius)},
+        {"gravity", format_double(o.bottle.gravity)},
         {"bottle_axis", axis_name},
         {"flight_model", o.point_mass ? "point" : "com"},
-        {"max_axis_tilt", num(o.max_axis_tilt)},
+        {"max_axis_tilt", format_double(o.max_axis_tilt)},
         {"vz_grid", std::to_string(o.vz_grid)},
-        {"vz_tol", num(o.vz_tol)},
+        {"vz_tol", format_double(o.vz_tol)},
         {"plane", "vertical plane through the base z axis and the tip; x = r outward, y = z up"}};
     if (have_q) {
       meta.emplace_back("q", join(q_one));
     } else {
       std::vector<double> g(grid.begin(), grid.end());
       meta.emplace_back("grid_joints", join(g));
-      meta.emplace_back("grid_step", num(grid_step));
+      meta.emplace_back("grid_step", format_double(grid_step));
       meta.emplace_back("base_q", join(base_q));
     }
     write_flipset(flipset, n, sols, meta);
   }
 
-  write_file_atomic(output, [&](const ByteSink& sink) {
-    std::string buf;
-    const auto cols = flip_columns(n);
-    for (size_t i = 0; i < cols.size(); ++i) buf += (i ? "," : "") + cols[i];
-    buf += '\n';
-    for (const auto& s : sols) {
-      if (!s.feasible) continue;
-      buf += join(flip_row(s));
-      buf += '\n';
-      if (buf.size() > (1 << 16)) {
-        sink(reinterpret_cast<const uint8_t*>(buf.data()), buf.size());
-        buf.clear();
-      }
-    }
-    sink(reinterpret_cast<const uint8_t*>(buf.data()), buf.size());
-  });
+  try {
+    write_csv(output, n, sols);
+  } catch (...) {
+    if (!flipset.empty()) std::remove(flipset.c_str());  // no half of the output on an error
+    throw;
+  }
   if (!quiet)
     std::fprintf(stderr, "flip-solve: %ld of %zu configurations feasible (%s)\n", feasible, qs.size(),
                  mode.c_str());
@@ -331,7 +331,8 @@ int body(int argc, char** argv) {
     // The bottle's state at release in bottle-sim's terms (node 1 = tip), to replay the flip.
     const FlipSolution& s = sols[0];
     std::fprintf(stderr, "flip-solve: replay: bottle-sim --state %s --floor %s\n",
-                 join({s.plane.r, s.plane.z, s.v_r, s.v_z, s.plane.theta, s.omega}).c_str(), num(o.land_z).c_str());
+                 join({s.plane.r, s.plane.z, s.v_r, s.v_z, s.plane.theta, s.omega}).c_str(),
+                 format_double(o.land_z).c_str());
   }
   return 0;
 }

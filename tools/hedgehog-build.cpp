@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "throwkit/atomic_file.hpp"
 #include "throwkit/cli.hpp"
 #include "throwkit/error.hpp"
 #include "throwkit/hedgehog_build.hpp"
@@ -30,10 +31,11 @@ void usage(FILE* out) {
       "with the highest tip speed along the cell's direction (docs/hedgehog.md).\n"
       "\n"
       "Robot:\n"
-      "      --robot URDF        robot model [default: share/robots/panda.urdf]\n"
+      "      --robot URDF        robot model (alias --urdf) [default: share/robots/panda.urdf]\n"
       "      --limits FILE       limits profile [default: share/robots/panda.limits]\n"
-      "      --base LINK         chain base link [default: the profile's base_link]\n"
-      "      --tip LINK          chain tip link [default: the profile's tip_link]\n"
+      "      --base LINK         chain base link (alias --base-link) [default: the profile's\n"
+      "                          base_link]\n"
+      "      --tip LINK          chain tip link (alias --tip-link) [default: the profile's tip_link]\n"
       "Keys (inclusive START:STEP:STOP; angles take a 'deg' suffix, else radians):\n"
       "      --kind fixed|mobile fixed: D x Z x PHI x GAMMA; mobile: Z x PHI x GAMMA [fixed]\n"
       "      --d RANGE           distance from the first joint's axis [m] [0:0.05:1.2]\n"
@@ -68,7 +70,13 @@ void usage(FILE* out) {
       "  -o, --output FILE       output .tkb ('-' = stdout) [required]\n"
       "  -q, --quiet             no progress bar or summary\n"
       "  -h, --help              this help\n"
-      "      --version           print the version\n"
+      "  -V, --version           print the version\n"
+      "\n"
+      "Exit status: 0 written; 1 no configuration lands in the grid (nothing written); 2 bad\n"
+      "command line (unknown option, malformed or non-finite number, empty grid, --dq <= 0, shard\n"
+      "out of range); 3 bad input (missing or malformed URDF or limits profile, unknown link, build\n"
+      "above --max-memory, merge inputs missing, not HEDGEHOG files, corrupted or mismatched);\n"
+      "4 write failure. On any error nothing is written.\n"
       "\n"
       "Example:\n"
       "  hedgehog-build --bin tolerance --tol 0.01 --no-cartesian-limit -o hedgehog.tkb\n"
@@ -80,13 +88,15 @@ GridAxis axis_of(const cli::Range& r) { return GridAxis{r.start, r.step, r.count
 
 enum Opt {
   kRobot = 1000, kLimits, kBase, kTip, kKind, kD, kZ, kPhi, kGamma, kDq, kMargin, kMeshJoints, kSvMin, kSvJacobian,
-  kBin, kTol, kLp, kNoCart, kKeep, kThreads, kShard, kMerge, kMaxMem, kVersion
+  kBin, kTol, kLp, kNoCart, kKeep, kThreads, kShard, kMerge, kMaxMem
 };
 
 int body(int argc, char** argv) {
   static const option longopts[] = {
-      {"robot", required_argument, nullptr, kRobot},     {"limits", required_argument, nullptr, kLimits},
-      {"base", required_argument, nullptr, kBase},       {"tip", required_argument, nullptr, kTip},
+      {"robot", required_argument, nullptr, kRobot},     {"urdf", required_argument, nullptr, kRobot},
+      {"limits", required_argument, nullptr, kLimits},
+      {"base", required_argument, nullptr, kBase},       {"base-link", required_argument, nullptr, kBase},
+      {"tip", required_argument, nullptr, kTip},         {"tip-link", required_argument, nullptr, kTip},
       {"kind", required_argument, nullptr, kKind},       {"d", required_argument, nullptr, kD},
       {"z", required_argument, nullptr, kZ},             {"phi", required_argument, nullptr, kPhi},
       {"gamma", required_argument, nullptr, kGamma},     {"dq", required_argument, nullptr, kDq},
@@ -99,7 +109,7 @@ int body(int argc, char** argv) {
       {"shard", required_argument, nullptr, kShard},     {"merge", no_argument, nullptr, kMerge},
       {"max-memory", required_argument, nullptr, kMaxMem},
       {"output", required_argument, nullptr, 'o'},       {"quiet", no_argument, nullptr, 'q'},
-      {"help", no_argument, nullptr, 'h'},               {"version", no_argument, nullptr, kVersion},
+      {"help", no_argument, nullptr, 'h'},               {"version", no_argument, nullptr, 'V'},
       {nullptr, 0, nullptr, 0}};
 
   HedgehogOptions opt;
@@ -111,9 +121,8 @@ int body(int argc, char** argv) {
   bool merge = false, quiet = false, d_given = false;
   uint64_t max_memory = 4ull << 30;
 
-  opterr = 0;
   int c;
-  while ((c = getopt_long(argc, argv, ":o:qh", longopts, nullptr)) != -1) {
+  while ((c = cli::next_option(argc, argv, "o:qhV", longopts)) != -1) {
     const std::string arg = optarg ? optarg : "";
     switch (c) {
       case kRobot: robot_path = arg; break;
@@ -172,13 +181,12 @@ int body(int argc, char** argv) {
       case 'o': out = arg; break;
       case 'q': quiet = true; break;
       case 'h': usage(stdout); return 0;
-      case kVersion: std::printf("hedgehog-build (%s)\n", cli::version()); return 0;
-      case ':': throw usage_error(std::string(argv[optind - 1]) + ": missing argument");
-      default: throw usage_error(std::string("unknown option '") + argv[optind - 1] + "' (see --help)");
+      case 'V': std::printf("hedgehog-build (%s)\n", cli::version()); return 0;
     }
   }
   if (out.empty()) throw usage_error("missing -o FILE (see --help)");
   if (opt.grid.kind == HedgehogKind::mobile && d_given) throw usage_error("--d: the mobile kind has no d key");
+  require_writable_folder(out);  // before a build that may take minutes, not after it
   interrupt::install_handlers();
   const std::string command = cli::command_line(argc, argv);
 
@@ -191,21 +199,16 @@ int body(int argc, char** argv) {
     if (!quiet) std::fprintf(stderr, "hedgehog-build: merged %zu shards into %s\n", inputs.size(), out.c_str());
     return 0;
   }
-  if (optind < argc) throw usage_error(std::string("unexpected argument '") + argv[optind] + "'");
+  cli::no_more_arguments(argc, argv);
 
-  if (robot_path.empty()) robot_path = default_robot_urdf();
-  if (limits_path.empty()) limits_path = default_limits_profile();
-  const LimitsProfile profile = LimitsProfile::load(limits_path);
-  if (base.empty()) base = profile.base_link;
-  if (tip.empty()) tip = profile.tip_link;
-  if (base.empty() || tip.empty()) throw usage_error("no --base/--tip given and the limits profile names none");
-  const RobotModel robot = RobotModel::load(robot_path, base, tip);
+  const RobotSetup loaded = load_robot_with_profile(robot_path, limits_path, base, tip);
+  const RobotModel& robot = loaded.robot;
 
-  const HedgehogSetup setup = prepare_hedgehog(robot, profile.cart_speed_max, opt);
+  const HedgehogSetup setup = prepare_hedgehog(robot, loaded.profile.cart_speed_max, opt);
   if (setup.memory_estimate > max_memory)
     throw input_error("the build needs about " + cli::human_bytes(static_cast<double>(setup.memory_estimate)) + " of memory, more than --max-memory " +
                       cli::human_bytes(static_cast<double>(max_memory)) + " (raise --max-memory, use --shard or a coarser --dq)");
-  Metadata meta = hedgehog_metadata(opt, setup, robot, limits_path);
+  Metadata meta = hedgehog_metadata(opt, setup, robot, loaded.limits_path);
   meta.emplace_back("command", command);
 
   const auto t0 = std::chrono::steady_clock::now();

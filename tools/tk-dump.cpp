@@ -43,26 +43,6 @@ void usage(std::FILE* out) {
       out);
 }
 
-// Buffers CSV text and hands it to the sink in large pieces.
-class CsvOut {
- public:
-  explicit CsvOut(const throwkit::ByteSink& sink) : sink_(sink) { buf_.reserve(kFlush + 256); }
-  void text(const char* s, size_t n) {
-    buf_.append(s, n);
-    if (buf_.size() >= kFlush) flush();
-  }
-  void text(const std::string& s) { text(s.data(), s.size()); }
-  void flush() {
-    sink_(reinterpret_cast<const uint8_t*>(buf_.data()), buf_.size());
-    buf_.clear();
-  }
-
- private:
-  static constexpr size_t kFlush = size_t(1) << 20;
-  const throwkit::ByteSink& sink_;
-  std::string buf_;
-};
-
 // Formats element i of a payload of the given dtype; returns the length written to buf.
 int format_value(char* buf, size_t size, tkb::DType t, const uint8_t* p, int64_t i) {
   switch (t) {
@@ -92,7 +72,7 @@ int format_value(char* buf, size_t size, tkb::DType t, const uint8_t* p, int64_t
 }
 
 void write_csv(const tkb::File& f, const tkb::ArrayInfo& a, const throwkit::ByteSink& sink) {
-  CsvOut out(sink);
+  throwkit::TextOut out(sink);
   const int64_t n = a.elements();
   int64_t row_len = 1;  // values per line
   std::string header;
@@ -128,21 +108,18 @@ int body(int argc, char** argv) {
                                     {nullptr, 0, nullptr, 0}};
   bool npy = false, csv = false;
   std::string output;
-  opterr = 0;
   int c;
-  while ((c = getopt_long(argc, argv, ":o:hV", longopts, nullptr)) != -1) {
+  while ((c = cli::next_option(argc, argv, "o:hV", longopts)) != -1) {
     switch (c) {
       case kCsv: csv = true; break;
       case kNpy: npy = true; break;
       case 'o': output = optarg; break;
       case 'h': usage(stdout); return 0;
       case 'V': std::printf("tk-dump (%s)\n", cli::version()); return 0;
-      case ':': throw usage_error(std::string("option '") + argv[optind - 1] + "' needs a value");
-      default: throw usage_error(std::string("unknown option '") + argv[optind - 1] + "' (see tk-dump --help)");
     }
   }
   if (csv && npy) throw usage_error("--csv and --npy exclude each other");
-  if (argc - optind != 2) throw usage_error("need FILE and ARRAY (see tk-dump --help)");
+  if (argc - optind != 2) throw usage_error("need FILE and ARRAY (see --help)");
   if (npy && output.empty()) throw usage_error("--npy needs -o FILE ('-o -' for stdout)");
   if (output.empty()) output = "-";
   const std::string file = argv[optind], name = argv[optind + 1];

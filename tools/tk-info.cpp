@@ -63,16 +63,14 @@ int body(int argc, char** argv) {
   static const option longopts[] = {{"help", no_argument, nullptr, 'h'},
                                     {"version", no_argument, nullptr, 'V'},
                                     {nullptr, 0, nullptr, 0}};
-  opterr = 0;
   int c;
-  while ((c = getopt_long(argc, argv, ":hV", longopts, nullptr)) != -1) {
+  while ((c = cli::next_option(argc, argv, "hV", longopts)) != -1) {
     switch (c) {
       case 'h': usage(stdout); return 0;
       case 'V': std::printf("tk-info (%s)\n", cli::version()); return 0;
-      default: throw usage_error(std::string("unknown option '") + argv[optind - 1] + "' (see tk-info --help)");
     }
   }
-  if (optind >= argc) throw usage_error("no FILE given (see tk-info --help)");
+  if (optind >= argc) throw usage_error("no FILE given (see --help)");
   int status = 0;
   for (int i = optind; i < argc; ++i) {
     if (i > optind) std::printf("\n");

@@ -98,6 +98,13 @@ class TempFile {
 
 }  // namespace
 
+void require_writable_folder(const std::string& path) {
+  if (path == "-") return;
+  if (path.empty()) throw internal_error("cannot write a file with an empty name");
+  if (::access(folder_of(path).c_str(), W_OK | X_OK) != 0)
+    throw internal_error(path + ": cannot create: " + std::strerror(errno));
+}
+
 void write_file_atomic(const std::string& path, const std::function<void(const ByteSink&)>& produce) {
   if (path.empty()) throw internal_error("cannot write a file with an empty name");
   if (path == "-") return write_stdout(produce);

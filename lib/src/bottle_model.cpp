@@ -5,6 +5,7 @@
 #include <string>
 
 #include "throwkit/bottle.hpp"
+#include "throwkit/cli.hpp"
 #include "throwkit/error.hpp"
 
 namespace throwkit {
@@ -15,23 +16,19 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw input_error(what);
 }
 
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using cli::format_double;
 
 }  // namespace
 
 void BottleParams::validate() const {
   const auto finite = [](double v) { return std::isfinite(v); };
-  require(finite(m1) && m1 > 0, "m1 must be a positive mass [kg], got " + num(m1));
-  require(finite(m2) && m2 > 0, "m2 must be a positive mass [kg], got " + num(m2));
-  require(finite(length) && length > 0, "length must be > 0 [m], got " + num(length));
+  require(finite(m1) && m1 > 0, "m1 must be a positive mass [kg], got " + format_double(m1));
+  require(finite(m2) && m2 > 0, "m2 must be a positive mass [kg], got " + format_double(m2));
+  require(finite(length) && length > 0, "length must be > 0 [m], got " + format_double(length));
   require(finite(height) && height >= length,
-          "height must be >= length (" + num(length) + " m), got " + num(height));
-  require(finite(radius) && radius > 0, "radius must be > 0 [m], got " + num(radius));
-  require(finite(gravity) && gravity >= 0, "gravity must be >= 0 [m/s^2], got " + num(gravity));
+          "height must be >= length (" + format_double(length) + " m), got " + format_double(height));
+  require(finite(radius) && radius > 0, "radius must be > 0 [m], got " + format_double(radius));
+  require(finite(gravity) && gravity >= 0, "gravity must be >= 0 [m/s^2], got " + format_double(gravity));
 }
 
 Eigen::Matrix3d bottle_mass_matrix(const BottleParams& p, double theta) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "throwkit/bottle.hpp"
+#include "throwkit/cli.hpp"
 #include "throwkit/error.hpp"
 #include "throwkit/ode.hpp"
 
@@ -30,26 +31,22 @@ BottleState unpack(const Vec7& v) {
 
 BottleSample sample(double t, const Vec7& v) { return {t, unpack(v), v(6)}; }
 
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using cli::format_double;
 
 }  // namespace
 
 void BottleSimOptions::validate() const {
-  if (!(std::isfinite(dt) && dt > 0)) throw input_error("dt must be > 0 [s], got " + num(dt));
-  if (!(std::isfinite(rtol) && rtol > 0)) throw input_error("rtol must be > 0, got " + num(rtol));
-  if (!(std::isfinite(atol) && atol > 0)) throw input_error("atol must be > 0, got " + num(atol));
+  if (!(std::isfinite(dt) && dt > 0)) throw input_error("dt must be > 0 [s], got " + format_double(dt));
+  if (!(std::isfinite(rtol) && rtol > 0)) throw input_error("rtol must be > 0, got " + format_double(rtol));
+  if (!(std::isfinite(atol) && atol > 0)) throw input_error("atol must be > 0, got " + format_double(atol));
   if (t_end && !(std::isfinite(*t_end) && *t_end >= 0))
-    throw input_error("t-end must be >= 0 [s], got " + num(*t_end));
+    throw input_error("t-end must be >= 0 [s], got " + format_double(*t_end));
   if (floor && !std::isfinite(*floor)) throw input_error("floor must be finite");
   if (!t_end && !floor) throw usage_error("give --t-end, --floor or both");
   if (!(std::isfinite(max_time) && max_time > 0)) throw input_error("max_time must be > 0");
   const double horizon = t_end ? *t_end : max_time;
   if (integrator == BottleIntegrator::rk4 && horizon / dt > 1e9)
-    throw input_error("t-end / dt = " + num(horizon / dt) + " steps is more than 1e9");
+    throw input_error("t-end / dt = " + format_double(horizon / dt) + " steps is more than 1e9");
 }
 
 BottleSimResult bottle_simulate(const BottleParams& p, const BottleState& s0, const BottleForce& f,
@@ -60,12 +57,12 @@ BottleSimResult bottle_simulate(const BottleParams& p, const BottleState& s0, co
   if (!(std::isfinite(f.fx) && std::isfinite(f.fy)))
     throw input_error("force must be finite");
   if (!(std::isfinite(f.duration) && f.duration >= 0))
-    throw input_error("force duration must be >= 0 [s], got " + num(f.duration));
+    throw input_error("force duration must be >= 0 [s], got " + format_double(f.duration));
   for (double v : {s0.x, s0.y, s0.theta, s0.vx, s0.vy, s0.omega})
     if (!std::isfinite(v)) throw input_error("initial state must be finite");
   if (o.floor && !(bottle_lowest_y(p, s0) > *o.floor))
     throw input_error("bottle starts at or below the floor: lowest point " +
-                      num(bottle_lowest_y(p, s0)) + " m, floor " + num(*o.floor) + " m");
+                      format_double(bottle_lowest_y(p, s0)) + " m, floor " + format_double(*o.floor) + " m");
 
   auto rhs = [&](bool force_on) {
     return [&p, &f, force_on](double, const Vec7& v) {

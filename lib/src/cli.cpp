@@ -1,5 +1,7 @@
 #include "throwkit/cli.hpp"
 
+#include <getopt.h>
+
 #include <cerrno>
 #include <climits>
 #include <cctype>
@@ -177,6 +179,41 @@ std::string format_double(double v) {
   return buf;
 }
 
+int next_option(int argc, char** argv, const char* shortopts, const ::option* longopts) {
+  const std::string optstring = shortopts[0] == ':' ? shortopts : ":" + std::string(shortopts);
+  const int before = optind;
+  opterr = 0;
+  const int c = getopt_long(argc, argv, optstring.c_str(), longopts, nullptr);
+  if (c != '?' && c != ':') return c;
+  // A long option has moved optind past itself; a short one (maybe inside a group such as
+  // "-qZ") is named by optopt.
+  const bool is_long = optind - 1 >= before && optind >= 1 && std::strncmp(argv[optind - 1], "--", 2) == 0 &&
+                       argv[optind - 1][2] != '\0';
+  std::string name = is_long ? std::string(argv[optind - 1]) : std::string("-") + static_cast<char>(optopt);
+  const auto eq = name.find('=');
+  const bool has_value = is_long && eq != std::string::npos;
+  if (has_value) name.erase(eq);
+  const std::string see = "(see --help)";
+  if (c == ':') throw usage_error("option '" + name + "' needs a value " + see);
+  if (is_long && optopt != 0 && has_value) throw usage_error("option '" + name + "' takes no value " + see);
+  if (is_long) {
+    std::vector<std::string> matches;  // getopt_long refuses a prefix of several options
+    for (const ::option* o = longopts; o->name != nullptr; ++o)
+      if (std::string("--") + o->name != name && ("--" + std::string(o->name)).compare(0, name.size(), name) == 0)
+        matches.push_back(std::string("--") + o->name);
+    if (matches.size() > 1) {
+      std::string list;
+      for (const auto& m : matches) list += (list.empty() ? "" : ", ") + m;
+      throw usage_error("ambiguous option '" + name + "' (" + list + "; see --help)");
+    }
+  }
+  throw usage_error("unknown option '" + name + "' " + see);
+}
+
+void no_more_arguments(int argc, char** argv) {
+  if (optind < argc) throw usage_error(std::string("unexpected argument '") + argv[optind] + "' (see --help)");
+}
+
 std::string command_line(int argc, char** argv) {
   std::string s;
   for (int i = 0; i < argc; ++i) {
@@ -192,7 +229,10 @@ int run_tool(const char* name, int argc, char** argv, int (*body)(int, char**)) 
     status = body(argc, argv);
   } catch (const Error& e) {
     std::fflush(stdout);
-    std::fprintf(stderr, "%s: %s\n", name, e.what());
+    std::string message = e.what();
+    for (char& ch : message)
+      if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = '?';
+    std::fprintf(stderr, "%s: %s\n", name, message.c_str());
     status = static_cast<int>(e.code());
   } catch (const std::bad_alloc&) {
     std::fflush(stdout);

@@ -6,17 +6,14 @@
 
 #include <Eigen/Geometry>
 
+#include "throwkit/cli.hpp"
 #include "throwkit/error.hpp"
 
 namespace throwkit {
 
 namespace {
 
-std::string fmt17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using cli::format_double;
 
 std::string joint_label(const std::vector<std::string>& names, int i) {
   return i < static_cast<int>(names.size()) ? names[i] : "joint" + std::to_string(i + 1);
@@ -53,11 +50,11 @@ JointSelection select_mesh_joints(const RevoluteChain& chain, const Eigen::Vecto
   for (int i = 0; i < n; ++i) {
     if (i == 0 && vertical) {
       sel.q_hold(i) = clamp0(q_min(i), q_max(i));
-      sel.notes.push_back(joint_label(names, i) + " held at " + fmt17(sel.q_hold(i)) +
+      sel.notes.push_back(joint_label(names, i) + " held at " + format_double(sel.q_hold(i)) +
                           " (vertical axis, turned online)");
     } else if (!moves[i]) {
       sel.q_hold(i) = clamp0(q_min(i), q_max(i));
-      sel.notes.push_back(joint_label(names, i) + " held at " + fmt17(sel.q_hold(i)) +
+      sel.notes.push_back(joint_label(names, i) + " held at " + format_double(sel.q_hold(i)) +
                           " (axis through the tip: does not move it)");
     } else {
       sel.meshed.push_back(i);
@@ -68,20 +65,22 @@ JointSelection select_mesh_joints(const RevoluteChain& chain, const Eigen::Vecto
 
 JointMesh JointMesh::make(const JointSelection& sel, const Eigen::VectorXd& q_min, const Eigen::VectorXd& q_max,
                           double dq, double margin, const std::vector<std::string>& names) {
-  if (!(dq > 0) || !std::isfinite(dq)) throw usage_error("--dq: must be > 0, got " + fmt17(dq));
-  if (!(margin >= 0) || !std::isfinite(margin)) throw usage_error("--joint-margin: must be >= 0, got " + fmt17(margin));
+  if (!(dq > 0) || !std::isfinite(dq)) throw usage_error("--dq: must be > 0, got " + format_double(dq));
+  if (!(margin >= 0) || !std::isfinite(margin))
+    throw usage_error("--joint-margin: must be >= 0, got " + format_double(margin));
   JointMesh m;
   m.q_hold = sel.q_hold;
   for (int i : sel.meshed) {
     if (i < 0 || i >= m.dof()) throw usage_error("--mesh-joints: joint " + std::to_string(i + 1) + " is not in the chain");
     const double lo = q_min(i) + margin, range = (q_max(i) - margin) - lo;
     if (range < 0)
-      throw input_error("--joint-margin " + fmt17(margin) + " leaves " + joint_label(names, i) + " no range");
+      throw input_error("--joint-margin " + format_double(margin) + " leaves " + joint_label(names, i) + " no range");
     m.joints.push_back(i);
     m.start.push_back(lo);
     m.step.push_back(dq);
     const double c = std::floor(range / dq + 1e-9) + 1;
-    if (c > 1e12) throw input_error("--dq " + fmt17(dq) + " gives more than 1e12 values for " + joint_label(names, i));
+    if (c > 1e12)
+      throw input_error("--dq " + format_double(dq) + " gives more than 1e12 values for " + joint_label(names, i));
     m.count.push_back(static_cast<int64_t>(c));
   }
   return m;
@@ -108,7 +107,8 @@ std::string JointMesh::describe(const std::vector<std::string>& names) const {
   std::string s;
   for (size_t j = 0; j < joints.size(); ++j) {
     if (!s.empty()) s += ' ';
-    s += joint_label(names, joints[j]) + "=" + fmt17(start[j]) + ":" + fmt17(step[j]) + ":" + std::to_string(count[j]);
+    s += joint_label(names, joints[j]) + "=" + format_double(start[j]) + ":" + format_double(step[j]) + ":" +
+         std::to_string(count[j]);
   }
   return s.empty() ? "none" : s;
 }

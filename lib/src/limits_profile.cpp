@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "throwkit/error.hpp"
@@ -52,6 +54,8 @@ Eigen::VectorXd parse_limit_list(const std::string& text, const std::string& whe
 LimitsProfile LimitsProfile::load(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw file_error(path, std::string("cannot open limits profile: ") + std::strerror(errno));
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw file_error(path, "is a directory, not a limits profile");
 
   LimitsProfile p;
   std::set<std::string> seen;
@@ -59,6 +63,10 @@ LimitsProfile LimitsProfile::load(const std::string& path) {
   std::string raw;
   for (int line_no = 1; std::getline(in, raw); ++line_no) {
     const std::string where = path + ": line " + std::to_string(line_no) + ": ";
+    for (const char ch : raw)
+      if ((static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\r') || ch == 0x7f)
+        throw input_error(where + "not a text file (control byte " + std::to_string(static_cast<unsigned char>(ch)) +
+                          "), not a limits profile");
     const std::string line = trim(raw.substr(0, raw.find('#')));
     if (line.empty()) continue;
     const auto eq = line.find('=');

@@ -3,15 +3,18 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "throwkit/cli.hpp"
 #include "throwkit/error.hpp"
 #include "throwkit/robot.hpp"
 #include "throwkit/sha256.hpp"
@@ -19,6 +22,8 @@
 namespace throwkit {
 
 namespace {
+
+using cli::format_double;
 
 // Collects urdfdom's console_bridge errors so they end up in our one-line message instead of
 // being printed to stderr.
@@ -77,13 +82,6 @@ const char* type_name(int type) {
   }
 }
 
-std::string g17(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
 // One movable segment before it becomes a KDL::Segment.
 struct PendingSegment {
   std::string link;
@@ -97,6 +95,8 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
                             const std::string& tip_link) {
   std::ifstream in(urdf_path, std::ios::binary);
   if (!in) throw file_error(urdf_path, std::string("cannot open URDF: ") + std::strerror(errno));
+  std::error_code ec;
+  if (std::filesystem::is_directory(urdf_path, ec)) throw file_error(urdf_path, "is a directory, not a URDF");
   std::ostringstream buf;
   buf << in.rdbuf();
   if (in.bad()) throw file_error(urdf_path, "read error");
@@ -145,11 +145,11 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
     if (!(j->limits->lower < j->limits->upper) || !std::isfinite(j->limits->lower) ||
         !std::isfinite(j->limits->upper))
       throw file_error(urdf_path, "bad joint limit: " + where + " (" + type_name(j->type) +
-                                      ") needs lower < upper, got [" + g17(j->limits->lower) + ", " +
-                                      g17(j->limits->upper) + "] rad");
+                                      ") needs lower < upper, got [" + format_double(j->limits->lower) + ", " +
+                                      format_double(j->limits->upper) + "] rad");
     if (!(j->limits->velocity > 0) || !std::isfinite(j->limits->velocity))
       throw file_error(urdf_path, "bad joint limit: " + where + " needs a velocity limit > 0, got " +
-                                      g17(j->limits->velocity) + " rad/s");
+                                      format_double(j->limits->velocity) + " rad/s");
     KDL::Vector axis(j->axis.x, j->axis.y, j->axis.z);
     const double norm = axis.Norm();
     if (!(norm > 1e-12) || !std::isfinite(norm))
@@ -178,6 +178,19 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
   m.base_link_ = base_link;
   m.tip_link_ = tip_link;
   return m;
+}
+
+RobotSetup load_robot_with_profile(const std::string& urdf_path, const std::string& limits_path,
+                                   const std::string& base_link, const std::string& tip_link) {
+  RobotSetup r;
+  r.limits_path = limits_path.empty() ? default_limits_profile() : limits_path;
+  r.profile = LimitsProfile::load(r.limits_path);
+  const std::string base = base_link.empty() ? r.profile.base_link : base_link;
+  const std::string tip = tip_link.empty() ? r.profile.tip_link : tip_link;
+  if (base.empty() || tip.empty())
+    throw usage_error("no --base/--tip given and the limits profile " + r.limits_path + " names none");
+  r.robot = RobotModel::load(urdf_path.empty() ? default_robot_urdf() : urdf_path, base, tip);
+  return r;
 }
 
 }  // namespace throwkit

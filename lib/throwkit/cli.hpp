@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+struct option;  // <getopt.h>
+
 namespace throwkit::cli {
 
 //! Strict finite double; throws usage_error "OPT: 'TEXT' is not a finite number".
@@ -44,11 +46,21 @@ std::string human_bytes(double bytes);
 //! %.17g: the shortest text that reads back as the same double, used for CSV and metadata.
 std::string format_double(double v);
 
+//! getopt_long with the toolchain's one-line errors: getopt's own messages are off (opterr = 0)
+//! and an unknown, ambiguous or malformed option throws usage_error "unknown option '--foo'
+//! (see --help)", "ambiguous option '--no' (--no-a, --no-b; see --help)", "option '--dt' needs
+//! a value (see --help)" or "option '--help' takes no value (see --help)". Returns the option's
+//! value as getopt_long does, -1 at the end of the options.
+int next_option(int argc, char** argv, const char* shortopts, const ::option* longopts);
+//! Throws usage_error "unexpected argument 'X' (see --help)" when argv[optind..] is not empty.
+void no_more_arguments(int argc, char** argv);
+
 //! Joins argv with spaces (for the `command` metadata key).
 std::string command_line(int argc, char** argv);
 
 //! Runs body(argc, argv) and turns exceptions into "NAME: message" on stderr plus the
-//! mapped exit status; flushes and closes stdout, reporting a failed close (full disk) as exit 4.
+//! mapped exit status (control bytes in the message, e.g. from a binary input file, are printed
+//! as '?' so the message stays one line); flushes and closes stdout, reporting a failed close (full disk) as exit 4.
 int run_tool(const char* name, int argc, char** argv, int (*body)(int, char**));
 
 //! Version string of the toolchain ("throwkit X.Y.Z").

@@ -58,6 +58,20 @@ class RobotModel {
   std::string urdf_path_, urdf_sha256_, base_link_, tip_link_;
 };
 
+//! A robot model with the limits profile it was loaded with, as the tools use them.
+struct RobotSetup {
+  LimitsProfile profile;
+  std::string limits_path;  //!< the profile's path (the default one when none was given)
+  RobotModel robot;
+};
+
+//! Loads the limits profile LIMITS_PATH, then URDF_PATH's chain BASE_LINK -> TIP_LINK. An empty
+//! path means the shipped default (default_robot_urdf(), default_limits_profile()); an empty link
+//! the profile's base_link / tip_link. Errors: those of LimitsProfile::load and RobotModel::load
+//! (exit 3); no link given and none in the profile -> usage_error (exit 2).
+RobotSetup load_robot_with_profile(const std::string& urdf_path, const std::string& limits_path,
+                                   const std::string& base_link, const std::string& tip_link);
+
 //! Folder of shipped data: $THROWKIT_SHARE if set, else the installed share/throwkit,
 //! else the source tree's share/ (build-tree runs).
 std::string share_dir();
