@@ -49,7 +49,7 @@ check zero-dt 3 "$SIM" --t-end 1 --dt 0
 check short-bottle 3 "$SIM" --t-end 1 --height 0.1
 check negative-gravity 3 "$SIM" --t-end 1 --gravity -9.81
 check below-floor 3 "$SIM" --floor 0
-check unwritable 3 "$SIM" --t-end 0.1 --trajectory "$TMP/no/such/dir/t.csv"
+check unwritable 4 "$SIM" --t-end 0.1 --trajectory "$TMP/no/such/dir/t.csv"
 grep -qF "$TMP/no/such/dir/t.csv: cannot create" "$TMP/err" || { echo "FAIL unwritable message: $(cat "$TMP/err")"; fail=1; }
 # NaN / inf / overflowing numbers are invalid values here (exit 3, as --help says).
 for bad in "--dt nan" "--rtol inf" "--atol -inf" "--t-end inf" "--force 1,nan" "--force-duration inf" \

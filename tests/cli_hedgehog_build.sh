@@ -68,7 +68,7 @@ expect 3 "$T/x.tkb" "nope.urdf" -- "${SMALL[@]}" --robot "$T/nope.urdf" -o "$T/x
 echo "<robot name='broken'><link" >"$T/bad.urdf"
 expect 3 "$T/x.tkb" "bad.urdf" -- "${SMALL[@]}" --robot "$T/bad.urdf" -o "$T/x.tkb"
 expect 3 "$T/x.tkb" "no_such_link" -- "${SMALL[@]}" --tip no_such_link -o "$T/x.tkb"
-expect 3 "$T/x.tkb" "needs about .* GiB" -- "${SMALL[@]}" --dq 0.05 --max-memory 1M -o "$T/x.tkb"
+expect 2 "$T/x.tkb" "needs about .* GiB" -- "${SMALL[@]}" --dq 0.05 --max-memory 1M -o "$T/x.tkb"
 expect 3 "$T/x.tkb" "missing" -- --merge "$T/s1.tkb" "$T/s2.tkb" -o "$T/x.tkb"
 expect 3 "$T/x.tkb" "also given" -- --merge "$T/s1.tkb" "$T/s1.tkb" "$T/s2.tkb" -o "$T/x.tkb"
 "$HB" "${SMALL[@]}" --shard 3/3 --sv-min 0.2 -o "$T/odd.tkb" || ko "odd shard"

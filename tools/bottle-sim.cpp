@@ -61,8 +61,8 @@ void usage(FILE* out) {
       "Output columns: t,x,y,theta,vx,vy,omega,com_x,com_y,energy,work,event,steps,outcome,tilt,\n"
       "contact,omega_after (event t_end|landed|max_time; outcome, tilt [rad], contact base|top and\n"
       "omega_after [rad/s, about the contact corner] only when landed). Exit 0 ok, 1 no landing\n"
-      "within --max-time, 2 usage, 3 invalid values (NaN / inf numbers included) or unwritable\n"
-      "--trajectory folder, 4 internal error. On an error no --trajectory file is written.\n\n"
+      "within --max-time, 2 usage, 3 invalid values (NaN / inf numbers included), 4 unwritable\n"
+      "--trajectory folder or internal error. On an error no --trajectory file is written.\n\n"
       "Example (report Fig. 4.6 with 1 N on node 1 for 20 ms):\n"
       "  bottle-sim --state 0,0,0.1,2.0,-2.49,-5.0 --force 1,0 --t-end 0.7\n");
 }
@@ -225,13 +225,7 @@ int body(int argc, char** argv) {
     throw input_error("--upright-tol must be in [0, 180deg]");
 
   if (!trajectory.empty()) {
-    // Refuse before simulating. An unwritable --trajectory is exit 3 here (documented, tested),
-    // where the other tools report an unwritable output as a write failure (exit 4).
-    try {
-      require_writable_folder(trajectory);
-    } catch (const Error& e) {
-      throw Error(Exit::bad_input, e.what());
-    }
+    require_writable_folder(trajectory);  // refuse before simulating (exit 4, as every tool)
   }
   o.record = !trajectory.empty();
   const BottleSimResult r = bottle_simulate(p, s0, f, o);

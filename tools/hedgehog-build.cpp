@@ -74,8 +74,8 @@ void usage(FILE* out) {
       "\n"
       "Exit status: 0 written; 1 no configuration lands in the grid (nothing written); 2 bad\n"
       "command line (unknown option, malformed or non-finite number, empty grid, --dq <= 0, shard\n"
-      "out of range); 3 bad input (missing or malformed URDF or limits profile, unknown link, build\n"
-      "above --max-memory, merge inputs missing, not HEDGEHOG files, corrupted or mismatched);\n"
+      "out of range, build above --max-memory); 3 bad input (missing or malformed URDF or limits\n"
+      "profile, unknown link, merge inputs missing, not HEDGEHOG files, corrupted or mismatched);\n"
       "4 write failure. On any error nothing is written.\n"
       "\n"
       "Example:\n"
@@ -206,7 +206,7 @@ int body(int argc, char** argv) {
 
   const HedgehogSetup setup = prepare_hedgehog(robot, loaded.profile.cart_speed_max, opt);
   if (setup.memory_estimate > max_memory)
-    throw input_error("the build needs about " + cli::human_bytes(static_cast<double>(setup.memory_estimate)) + " of memory, more than --max-memory " +
+    throw usage_error("the build needs about " + cli::human_bytes(static_cast<double>(setup.memory_estimate)) + " of memory, more than --max-memory " +
                       cli::human_bytes(static_cast<double>(max_memory)) + " (raise --max-memory, use --shard or a coarser --dq)");
   Metadata meta = hedgehog_metadata(opt, setup, robot, loaded.limits_path);
   meta.emplace_back("command", command);
