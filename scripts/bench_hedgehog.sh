@@ -5,12 +5,13 @@
 set -euo pipefail
 BIN=${1:-build/bin}
 OUT=${2:-$(mktemp -d)}
+mkdir -p "$OUT"
 REP="--bin tolerance --tol 0.01 --sv-min 0.1 --no-cartesian-limit"
 
 run() {  # run NAME THREADS OPTIONS...
   local name=$1 threads=$2
   shift 2
-  local file="$OUT/$name.t$threads.tkb"
+  local file="$OUT/${name//[^A-Za-z0-9.]/_}.t$threads.tkb"
   local stats
   stats=$( { /usr/bin/time -f '%e %U %M' "$BIN/hedgehog-build" --quiet --threads "$threads" "$@" -o "$file"; } 2>&1 )
   read -r wall user rss <<<"$(tail -n 1 <<<"$stats")"
