@@ -2,7 +2,6 @@
 // landing on a floor and the upright / toppled outcome.
 #include <getopt.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -60,32 +59,12 @@ void usage(FILE* out) {
       "  -V, --version            print the version\n\n"
       "Output columns: t,x,y,theta,vx,vy,omega,com_x,com_y,energy,work,event,steps,outcome,tilt,\n"
       "contact,omega_after (event t_end|landed|max_time; outcome, tilt [rad], contact base|top and\n"
-      "omega_after [rad/s, about the contact corner] only when landed). Exit 0 ok, 1 no landing\n"
-      "within --max-time, 2 usage, 3 invalid values (NaN / inf numbers included), 4 unwritable\n"
-      "--trajectory folder or internal error. On an error no --trajectory file is written.\n\n"
+      "omega_after [rad/s, about the contact corner] only when landed).\n"
+      "Exit 0 ok, 1 no landing within --max-time, 2 usage (non-finite numbers included),\n"
+      "3 physically invalid values, 4 unwritable --trajectory folder or internal error.\n"
+      "On an error no --trajectory file is written.\n\n"
       "Example (report Fig. 4.6 with 1 N on node 1 for 20 ms):\n"
       "  bottle-sim --state 0,0,0.1,2.0,-2.49,-5.0 --force 1,0 --t-end 0.7\n");
-}
-
-// Numbers that parse but are NaN/inf are invalid values (exit 3), not syntax errors (exit 2).
-void reject_nonfinite(const std::string& opt, const std::string& text) {
-  const char* s = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s, &end);
-  if (end != s && *end == '\0' && !std::isfinite(v))
-    throw input_error(opt + ": '" + text + "' is not a finite value");
-}
-
-double number(const std::string& opt, const std::string& text) {
-  reject_nonfinite(opt, text);
-  return cli::parse_double(opt, text);
-}
-
-double angle(const std::string& opt, const std::string& text) {
-  const bool deg = text.size() >= 3 && text.compare(text.size() - 3, 3, "deg") == 0;
-  reject_nonfinite(opt, deg ? text.substr(0, text.size() - 3) : text);
-  return cli::parse_angle(opt, text);
 }
 
 std::vector<std::string> split(const std::string& text) {
@@ -106,7 +85,7 @@ std::vector<double> list(const std::string& opt, const std::string& text, size_t
                       std::to_string(parts.size()));
   std::vector<double> v;
   for (size_t i = 0; i < n; ++i)
-    v.push_back(tail_angles && i >= 4 ? angle(opt, parts[i]) : number(opt, parts[i]));
+    v.push_back(tail_angles && i >= 4 ? cli::parse_angle(opt, parts[i]) : cli::parse_double(opt, parts[i]));
   return v;
 }
 
@@ -174,12 +153,12 @@ int body(int argc, char** argv) {
   while ((c = cli::next_option(argc, argv, "qhV", opts)) != -1) {
     const std::string arg = optarg ? optarg : "";
     switch (c) {
-      case kM1: p.m1 = number("--m1", arg); break;
-      case kM2: p.m2 = number("--m2", arg); break;
-      case kLength: p.length = number("--length", arg); break;
-      case kHeight: p.height = number("--height", arg); break;
-      case kRadius: p.radius = number("--radius", arg); break;
-      case kGravity: p.gravity = number("--gravity", arg); break;
+      case kM1: p.m1 = cli::parse_double("--m1", arg); break;
+      case kM2: p.m2 = cli::parse_double("--m2", arg); break;
+      case kLength: p.length = cli::parse_double("--length", arg); break;
+      case kHeight: p.height = cli::parse_double("--height", arg); break;
+      case kRadius: p.radius = cli::parse_double("--radius", arg); break;
+      case kGravity: p.gravity = cli::parse_double("--gravity", arg); break;
       case kState: {
         const auto v = list("--state", arg, 6, true);
         s0.x = v[0]; s0.y = v[1]; s0.vx = v[2]; s0.vy = v[3]; s0.theta = v[4]; s0.omega = v[5];
@@ -190,20 +169,20 @@ int body(int argc, char** argv) {
         f.fx = v[0]; f.fy = v[1];
         break;
       }
-      case kForceDuration: f.duration = number("--force-duration", arg); break;
+      case kForceDuration: f.duration = cli::parse_double("--force-duration", arg); break;
       case kForceNode: f.node = static_cast<int>(cli::parse_int("--force-node", arg, 1, 2)); break;
       case kIntegrator:
         if (arg == "rk4") o.integrator = BottleIntegrator::rk4;
         else if (arg == "dopri") o.integrator = BottleIntegrator::dopri;
         else throw usage_error("--integrator: '" + arg + "' is not rk4 or dopri");
         break;
-      case kDt: o.dt = number("--dt", arg); break;
-      case kRtol: o.rtol = number("--rtol", arg); break;
-      case kAtol: o.atol = number("--atol", arg); break;
-      case kTEnd: o.t_end = number("--t-end", arg); break;
-      case kFloor: o.floor = number("--floor", arg); break;
-      case kMaxTime: o.max_time = number("--max-time", arg); break;
-      case kUprightTol: upright_tol = angle("--upright-tol", arg); break;
+      case kDt: o.dt = cli::parse_double("--dt", arg); break;
+      case kRtol: o.rtol = cli::parse_double("--rtol", arg); break;
+      case kAtol: o.atol = cli::parse_double("--atol", arg); break;
+      case kTEnd: o.t_end = cli::parse_double("--t-end", arg); break;
+      case kFloor: o.floor = cli::parse_double("--floor", arg); break;
+      case kMaxTime: o.max_time = cli::parse_double("--max-time", arg); break;
+      case kUprightTol: upright_tol = cli::parse_angle("--upright-tol", arg); break;
       case kLandingModel:
         if (arg == "impact") tilt_model = false;
         else if (arg == "tilt") tilt_model = true;
