@@ -103,5 +103,14 @@ check drop-tilt-model 0 "$SIM" --state 0,1,0,0,-85deg,0 --floor 0 --landing-mode
 check no-landing 1 "$SIM" --gravity 0 --state 0,0,0,1,-90deg,0 --floor -1 --max-time 0.5
 [ "$(col event "$TMP/out")" = "max_time" ] || { echo "FAIL max_time event"; fail=1; }
 
+# -o FILE holds exactly what stdout would; an unwritable -o is exit 4 before any work.
+check out-stdout 0 "$SIM" --t-end 0.3 --quiet
+cp "$TMP/out" "$TMP/record.stdout"
+check out-file 0 "$SIM" --t-end 0.3 --quiet -o "$TMP/record.csv"
+cmp -s "$TMP/record.stdout" "$TMP/record.csv" || { echo "FAIL -o differs from stdout"; fail=1; }
+[ ! -s "$TMP/out" ] || { echo "FAIL -o also wrote to stdout"; fail=1; }
+check out-unwritable 4 "$SIM" --t-end 0.3 -o "$TMP/no/such/dir/r.csv"
+[ ! -e "$TMP/no/such/dir/r.csv" ] || { echo "FAIL unwritable -o created a file"; fail=1; }
+
 [ "$fail" = 0 ] && echo "cli_bottle_sim: all passed"
 exit "$fail"

@@ -54,6 +54,7 @@ void usage(FILE* out) {
       "Output:\n"
       "      --trajectory FILE    CSV t,x,y,theta,vx,vy,omega,com_x,com_y,energy, one row per step\n"
       "      --format F           csv or jsonl [csv]\n"
+      "  -o, --output FILE        write the final-state record to FILE (atomically) [stdout]\n"
       "  -q, --quiet              no summary line on stderr\n"
       "  -h, --help               this help\n"
       "  -V, --version            print the version\n\n"
@@ -132,7 +133,7 @@ int body(int argc, char** argv) {
       {"max-time", required_argument, nullptr, kMaxTime},
       {"upright-tol", required_argument, nullptr, kUprightTol},
       {"landing-model", required_argument, nullptr, kLandingModel},
-      {"trajectory", required_argument, nullptr, kTrajectory},
+      {"trajectory", required_argument, nullptr, kTrajectory}, {"output", required_argument, nullptr, 'o'},
       {"format", required_argument, nullptr, kFormat},
       {"quiet", no_argument, nullptr, 'q'},
       {"help", no_argument, nullptr, 'h'},
@@ -147,10 +148,10 @@ int body(int argc, char** argv) {
   BottleSimOptions o;
   double upright_tol = 10.0 * M_PI / 180.0;
   bool tilt_model = false, jsonl = false, quiet = false;
-  std::string trajectory;
+  std::string trajectory, output = "-";
 
   int c;
-  while ((c = cli::next_option(argc, argv, "qhV", opts)) != -1) {
+  while ((c = cli::next_option(argc, argv, "qhVo:", opts)) != -1) {
     const std::string arg = optarg ? optarg : "";
     switch (c) {
       case kM1: p.m1 = cli::parse_double("--m1", arg); break;
@@ -189,6 +190,7 @@ int body(int argc, char** argv) {
         else throw usage_error("--landing-model: '" + arg + "' is not impact or tilt");
         break;
       case kTrajectory: trajectory = arg; break;
+      case 'o': output = arg; break;
       case kFormat:
         if (arg == "csv") jsonl = false;
         else if (arg == "jsonl") jsonl = true;
@@ -203,9 +205,9 @@ int body(int argc, char** argv) {
   if (!(upright_tol >= 0 && upright_tol <= M_PI))
     throw input_error("--upright-tol must be in [0, 180deg]");
 
-  if (!trajectory.empty()) {
-    require_writable_folder(trajectory);  // refuse before simulating (exit 4, as every tool)
-  }
+  // Refuse unwritable outputs before simulating (exit 4, as every tool).
+  if (!trajectory.empty()) require_writable_folder(trajectory);
+  if (output != "-") require_writable_folder(output);
   o.record = !trajectory.empty();
   const BottleSimResult r = bottle_simulate(p, s0, f, o);
   if (!trajectory.empty()) write_trajectory(trajectory, p, r);
@@ -224,6 +226,7 @@ int body(int argc, char** argv) {
       {"energy", bottle_energy(p, s)}, {"work", r.final.work}};
   const std::string outcome = landed ? to_string(land.outcome) : "";
   const std::string contact = landed ? (land.base_contact ? "base" : "top") : "";
+  std::string record;
   if (jsonl) {
     std::string line = "{";
     for (const auto& [k, v] : nums) line += std::string("\"") + k + "\":" + format_double(v) + ",";
@@ -233,15 +236,17 @@ int body(int argc, char** argv) {
               contact + "\",\"omega_after\":" + format_double(land.omega_after);
     else
       line += ",\"outcome\":null,\"tilt\":null,\"contact\":null,\"omega_after\":null";
-    std::printf("%s}\n", line.c_str());
+    record = line + "}\n";
   } else {
-    std::printf("t,x,y,theta,vx,vy,omega,com_x,com_y,energy,work,event,steps,outcome,tilt,contact,"
-                "omega_after\n");
-    for (const auto& kv : nums) std::printf("%s,", format_double(kv.second).c_str());
-    std::printf("%s,%ld,%s,%s,%s,%s\n", to_string(r.event), r.steps, outcome.c_str(),
-                landed ? format_double(land.tilt).c_str() : "", contact.c_str(),
-                landed ? format_double(land.omega_after).c_str() : "");
+    record = "t,x,y,theta,vx,vy,omega,com_x,com_y,energy,work,event,steps,outcome,tilt,contact,omega_after\n";
+    for (const auto& kv : nums) record += format_double(kv.second) + ",";
+    record += std::string(to_string(r.event)) + "," + std::to_string(r.steps) + "," + outcome + "," +
+              (landed ? format_double(land.tilt) : "") + "," + contact + "," +
+              (landed ? format_double(land.omega_after) : "") + "\n";
   }
+  write_file_atomic(output, [&](const ByteSink& sink) {
+    sink(reinterpret_cast<const uint8_t*>(record.data()), record.size());
+  });
   if (!quiet) {
     if (landed)
       std::fprintf(stderr, "bottle-sim: landed at t = %.6g s, %s (tilt %.3g deg, %s contact)\n",
