@@ -62,6 +62,18 @@ Release release_of(Kinematics& kin, const Eigen::VectorXd& q) {
   return rel;
 }
 
+// bottle-sim's release state from the test's own release point and a flip's twist.
+BottleState bottle_at_release(const Release& rel, const FlipSolution& s) {
+  BottleState b;
+  b.x = rel.r;
+  b.y = rel.p.z();
+  b.theta = rel.theta;
+  b.vx = s.v_r;
+  b.vy = s.v_z;
+  b.omega = s.omega;
+  return b;
+}
+
 // Δθ by the report's rule, written independently: |Δθ| in [π, 2π).
 double wrap_report(double d) {
   while (d >= 2 * M_PI) d -= 2 * M_PI;
@@ -114,13 +126,14 @@ void recheck(const FlipSolution& s, const FlipOptions& o) {
   EXPECT_LE(vcz * t - 0.5 * kG * t * t, vcz * vcz / (2 * kG));  // on the way down
 
   // bottle-sim from the release state: lands at t with the target pitch, base down, upright.
-  BottleState s0;
-  s0.x = rel.r;
-  s0.y = rel.p.z();
-  s0.theta = rel.theta;
-  s0.vx = s.v_r;
-  s0.vy = s.v_z;
-  s0.omega = s.omega;
+  const BottleState s0 = bottle_at_release(rel, s);
+  const BottleState lib = release_state(s);  // what flip-solve prints for bottle-sim
+  EXPECT_NEAR(lib.x, s0.x, 1e-9);
+  EXPECT_NEAR(lib.y, s0.y, 1e-9);
+  EXPECT_NEAR(lib.theta, s0.theta, 1e-9);
+  EXPECT_EQ(lib.vx, s0.vx);
+  EXPECT_EQ(lib.vy, s0.vy);
+  EXPECT_EQ(lib.omega, s0.omega);
   BottleSimOptions so;
   so.dt = 1e-4;
   so.floor = o.land_z;
@@ -400,13 +413,7 @@ TEST(FlipSolve, ReleaseImpulseCompensationLandsUpright) {
     EXPECT_NEAR(tw(2), r.v_z, 1e-9);
     EXPECT_NEAR(-tw.tail<3>().dot(Eigen::Vector3d::UnitZ().cross(rel.er)), r.omega, 1e-9);
     auto land = [&](const FlipSolution& sol) {
-      BottleState s0;
-      s0.x = rel.r;
-      s0.y = rel.p.z();
-      s0.theta = rel.theta;
-      s0.vx = sol.v_r;
-      s0.vy = sol.v_z;
-      s0.omega = sol.omega;
+      const BottleState s0 = bottle_at_release(rel, sol);
       BottleSimOptions so;
       so.dt = 1e-4;
       so.floor = o.land_z;

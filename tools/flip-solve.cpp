@@ -328,10 +328,9 @@ int body(int argc, char** argv) {
     std::fprintf(stderr, "flip-solve: %ld of %zu configurations feasible (%s)\n", feasible, qs.size(),
                  mode.c_str());
   if (!quiet && have_q) {
-    // The bottle's state at release in bottle-sim's terms (node 1 = tip), to replay the flip.
-    const FlipSolution& s = sols[0];
+    const BottleState b = release_state(sols[0]);
     std::fprintf(stderr, "flip-solve: replay: bottle-sim --state %s --floor %s\n",
-                 join({s.plane.r, s.plane.z, s.v_r, s.v_z, s.plane.theta, s.omega}).c_str(),
+                 join({b.x, b.y, b.vx, b.vy, b.theta, b.omega}).c_str(),
                  format_double(o.land_z).c_str());
   }
   return 0;

@@ -65,6 +65,17 @@ VirtualRelease forced_release(const BottleParams& p, const BottleForce& f, doubl
 
 }  // namespace
 
+BottleState release_state(const FlipSolution& s) {
+  BottleState b;
+  b.x = s.plane.r;
+  b.y = s.plane.z;
+  b.theta = s.plane.theta;
+  b.vx = s.v_r;
+  b.vy = s.v_z;
+  b.omega = s.omega;
+  return b;
+}
+
 void FlipOptions::validate() const {
   if (vz_grid < 2) throw usage_error("--vz-grid: need at least 2 points");
   if (!(vz_tol > 0) || !std::isfinite(vz_tol)) throw usage_error("--vz-tol: must be > 0");

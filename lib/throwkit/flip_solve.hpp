@@ -73,6 +73,10 @@ struct FlipSolution {
   int evaluations = 0;      //!< inner LP solves
 };
 
+//! The bottle's state at release in bottle-sim's terms (node 1 = tip, throwing plane): what
+//! `bottle-sim --state` replays (without the release force, which bottle-sim adds itself).
+BottleState release_state(const FlipSolution& s);
+
 //! Solver for one robot; not thread-safe (one object per thread; robot must outlive it).
 class FlipSolver {
  public:
