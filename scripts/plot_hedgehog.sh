@@ -156,22 +156,27 @@ prng=$(rng "$tmp/phi"); grng=$(rng "$tmp/gamma")
 nrow=2; [ "$PANELS" = both ] || nrow=1
 w=$((ncell * 520 + 40)); h=$((nrow * 470 + 60))
 
+# Colours and ranges shared by every panel (gnuplot's reset clears them).
+style() {
+  cat <<GP
+set palette defined (0 "#2c1e78", 0.35 "#2a78b4", 0.65 "#6cc24a", 1 "#f2d600")
+set cbrange [0:$vr]
+set datafile missing "NaN"
+GP
+}
+
 {
   cat <<GP
 set terminal pngcairo size $w,$h font ",10" noenhanced
 set output "$tmp/out.png"
 set multiplot layout $nrow,$ncell title "$suptitle" font ",12"
-set palette defined (0 "#2c1e78", 0.35 "#2a78b4", 0.65 "#6cc24a", 1 "#f2d600")
-set cbrange [0:$vr]
-set datafile missing "NaN"
+$(style)
 GP
   if [ "$PANELS" != map ]; then
     for j in $(seq 0 $((ncell - 1))); do
       cat <<GP
 reset
-set palette defined (0 "#2c1e78", 0.35 "#2a78b4", 0.65 "#6cc24a", 1 "#f2d600")
-set cbrange [0:$vr]
-set datafile missing "NaN"
+$(style)
 set title "$(cat "$tmp/title$j")"
 set view $VIEW, 1.45
 set lmargin 7; set rmargin 1
@@ -201,9 +206,7 @@ GP
     for j in $(seq 0 $((ncell - 1))); do
       cat <<GP
 reset
-set palette defined (0 "#2c1e78", 0.35 "#2a78b4", 0.65 "#6cc24a", 1 "#f2d600")
-set cbrange [0:$vr]
-set datafile missing "NaN"
+$(style)
 set title "$(cat "$tmp/title$j")"
 set xlabel "yaw phi [deg] (0 = outward radial)"; set ylabel "pitch gamma [deg]"
 set cblabel "vmax [m/s]"
