@@ -66,6 +66,24 @@ TEST(Crc32c, FastPathTablesAndDefinitionAgreeAtAllAlignments) {
   }
 }
 
+TEST(Crc32c, ThreeLaneFastPathAgreesOnLongBuffers) {
+  // Long buffers take the three-lane path with its shift-and-join; lengths around its threshold
+  // (3 x 4096) and odd remainders exercise the tail.
+  std::mt19937_64 rng(5);
+  std::vector<uint8_t> buf(200000);
+  for (auto& b : buf) b = static_cast<uint8_t>(rng());
+  for (size_t start : {0, 3}) {
+    for (size_t n : {12287, 12288, 12289, 12295, 24577, 100003, 199990}) {
+      const uint8_t* p = buf.data() + start;
+      const uint32_t ref = throwkit::crc32c_portable(p, n);
+      EXPECT_EQ(throwkit::crc32c(p, n), ref) << start << " " << n;
+      const size_t h = n / 2 + 1;  // incremental == one shot
+      EXPECT_EQ(throwkit::crc32c(p + h, n - h, throwkit::crc32c(p, h)), ref) << start << " " << n;
+    }
+  }
+  EXPECT_EQ(throwkit::crc32c_portable(buf.data(), 100000), crc_bitwise(buf.data(), 100000));
+}
+
 TEST(Sha256, MatchesFipsVectors) {
   EXPECT_EQ(throwkit::sha256_hex(u8("abc"), 3),
             "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");

@@ -46,14 +46,53 @@ uint32_t portable_raw(const uint8_t* p, size_t n, uint32_t c) {
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define THROWKIT_CRC_HW 1
-// One 8-byte crc32 instruction per word: several GB/s, far more than file I/O needs
-// (x86 is little-endian, so the memcpy'd word is the byte order the CRC expects).
+// Product of a and b modulo the polynomial, both in the reflected order the register uses
+// (bit 31 holds the coefficient of x^0).
+uint32_t multiply_mod(uint32_t a, uint32_t b) {
+  uint32_t p = 0;
+  for (int i = 0; i < 32; ++i, a <<= 1) {
+    if (a & 0x80000000u) p ^= b;
+    b = (b & 1) ? (b >> 1) ^ kPoly : b >> 1;  // b *= x
+  }
+  return p;
+}
+
+// The register after n zero bytes: reg * x^(8n) mod P (the CRC is linear in its input).
+uint32_t shift_zeros(uint32_t reg, uint64_t n) {
+  uint32_t power = 0x80000000u, base = 0x00800000u;  // x^0 and x^8
+  for (; n; n >>= 1, base = multiply_mod(base, base))
+    if (n & 1) power = multiply_mod(power, base);
+  return multiply_mod(reg, power);
+}
+
+// The crc32 instruction takes 3 cycles but can start one per cycle: three lanes over three
+// thirds of a long buffer keep it busy, and shift_zeros joins them (x86 is little-endian, so
+// the memcpy'd word is the byte order the CRC expects).
 __attribute__((target("sse4.2"))) uint32_t hw_raw(const uint8_t* p, size_t n, uint32_t c) {
   while (n && (reinterpret_cast<uintptr_t>(p) & 7)) {
     c = __builtin_ia32_crc32qi(c, *p++);
     --n;
   }
   uint64_t c64 = c;
+  constexpr size_t kMinLanes = 3 * 4096;  // below this the join costs more than it saves
+  if (n >= kMinLanes) {
+    const size_t lane = n / 24 * 8;
+    uint64_t b64 = 0, d64 = 0;
+    const uint8_t *pb = p + lane, *pd = p + 2 * lane;
+    for (size_t i = 0; i < lane; i += 8) {
+      uint64_t wa, wb, wd;
+      std::memcpy(&wa, p + i, 8);
+      std::memcpy(&wb, pb + i, 8);
+      std::memcpy(&wd, pd + i, 8);
+      c64 = __builtin_ia32_crc32di(c64, wa);
+      b64 = __builtin_ia32_crc32di(b64, wb);
+      d64 = __builtin_ia32_crc32di(d64, wd);
+    }
+    c64 = shift_zeros(static_cast<uint32_t>(c64), lane) ^ static_cast<uint32_t>(b64);
+    c64 = shift_zeros(static_cast<uint32_t>(c64), lane) ^ static_cast<uint32_t>(d64);
+    p += 3 * lane;
+    n -= 3 * lane;
+  }
   while (n >= 8) {
     uint64_t w;
     std::memcpy(&w, p, 8);
