@@ -25,6 +25,10 @@ class SimplexKernel {
     const std::size_t mm = static_cast<std::size_t>(mmax_) * static_cast<std::size_t>(mmax_);
     binv_.assign(mm, 0.0);
     work_.assign(mm, 0.0);
+    minv_.assign(mm, 0.0);
+    pos_s_.assign(static_cast<std::size_t>(mmax_), 0);
+    rows_u_.assign(static_cast<std::size_t>(mmax_), 0);
+    covered_.assign(static_cast<std::size_t>(mmax_), 0);
     head_.assign(static_cast<std::size_t>(mmax_), 0);
     cb_.assign(static_cast<std::size_t>(mmax_), 0.0);
     y_.assign(static_cast<std::size_t>(mmax_), 0.0);
@@ -324,41 +328,72 @@ class SimplexKernel {
     has_basis_ = true;
   }
 
-  // B^-1 from scratch by Gauss-Jordan with partial pivoting; false when B is singular.
+  // B^-1 from scratch; false when B is singular. A basic logical's column is a unit vector, so
+  // only W, the structural basic columns on the rows no basic logical covers, is inverted (by
+  // Gauss-Jordan with partial pivoting): with M = W^-1, a structural position's row of B^-1 is
+  // its row of M on the uncovered rows, and a logical position's (row i) is e_i - A_i,S M.
+  // A warm start refactors every solve, and most of a basis is logicals: s^3 instead of m^3.
   bool refactor() {
     const int m = rows();
-    for (int i = 0; i < m; ++i)
-      for (int k = 0; k < m; ++k) {
-        const int v = head_[k];
-        work_[static_cast<std::size_t>(i * m + k)] =
-            v >= n_ ? (v - n_ == i ? 1.0 : 0.0) : A_[static_cast<std::ptrdiff_t>(v) * lda_ + i];
-        binv_[static_cast<std::size_t>(i * m + k)] = i == k ? 1.0 : 0.0;
-      }
+    int s = 0;
+    for (int i = 0; i < m; ++i) covered_[i] = 0;
     for (int k = 0; k < m; ++k) {
+      const int v = head_[k];
+      if (v >= n_) covered_[v - n_] = 1;
+      else pos_s_[s++] = k;
+    }
+    int u = 0;  // ends equal to s: each logical covers its own row
+    for (int i = 0; i < m; ++i)
+      if (!covered_[i]) rows_u_[u++] = i;
+    // W (row-major s x s) in work_, M = W^-1 built in minv_.
+    for (int a = 0; a < s; ++a)
+      for (int b = 0; b < s; ++b) {
+        work_[static_cast<std::size_t>(a * s + b)] = A_[static_cast<std::ptrdiff_t>(head_[pos_s_[b]]) * lda_ + rows_u_[a]];
+        minv_[static_cast<std::size_t>(a * s + b)] = a == b ? 1.0 : 0.0;
+      }
+    for (int k = 0; k < s; ++k) {
       int p = k;
-      for (int i = k + 1; i < m; ++i)
-        if (std::abs(work_[static_cast<std::size_t>(i * m + k)]) > std::abs(work_[static_cast<std::size_t>(p * m + k)]))
+      for (int i = k + 1; i < s; ++i)
+        if (std::abs(work_[static_cast<std::size_t>(i * s + k)]) > std::abs(work_[static_cast<std::size_t>(p * s + k)]))
           p = i;
-      const double piv = work_[static_cast<std::size_t>(p * m + k)];
+      const double piv = work_[static_cast<std::size_t>(p * s + k)];
       if (!(std::abs(piv) > 1e-11)) return false;
       if (p != k)
-        for (int c = 0; c < m; ++c) {
-          std::swap(work_[static_cast<std::size_t>(p * m + c)], work_[static_cast<std::size_t>(k * m + c)]);
-          std::swap(binv_[static_cast<std::size_t>(p * m + c)], binv_[static_cast<std::size_t>(k * m + c)]);
+        for (int c = 0; c < s; ++c) {
+          std::swap(work_[static_cast<std::size_t>(p * s + c)], work_[static_cast<std::size_t>(k * s + c)]);
+          std::swap(minv_[static_cast<std::size_t>(p * s + c)], minv_[static_cast<std::size_t>(k * s + c)]);
         }
       const double inv = 1.0 / piv;
-      for (int c = 0; c < m; ++c) {
-        work_[static_cast<std::size_t>(k * m + c)] *= inv;
-        binv_[static_cast<std::size_t>(k * m + c)] *= inv;
+      for (int c = 0; c < s; ++c) {
+        work_[static_cast<std::size_t>(k * s + c)] *= inv;
+        minv_[static_cast<std::size_t>(k * s + c)] *= inv;
       }
-      for (int i = 0; i < m; ++i) {
+      for (int i = 0; i < s; ++i) {
         if (i == k) continue;
-        const double f = work_[static_cast<std::size_t>(i * m + k)];
+        const double f = work_[static_cast<std::size_t>(i * s + k)];
         if (f == 0.0) continue;
-        for (int c = 0; c < m; ++c) {
-          work_[static_cast<std::size_t>(i * m + c)] -= f * work_[static_cast<std::size_t>(k * m + c)];
-          binv_[static_cast<std::size_t>(i * m + c)] -= f * binv_[static_cast<std::size_t>(k * m + c)];
+        for (int c = 0; c < s; ++c) {
+          work_[static_cast<std::size_t>(i * s + c)] -= f * work_[static_cast<std::size_t>(k * s + c)];
+          minv_[static_cast<std::size_t>(i * s + c)] -= f * minv_[static_cast<std::size_t>(k * s + c)];
         }
+      }
+    }
+    for (std::size_t e = 0; e < static_cast<std::size_t>(m) * static_cast<std::size_t>(m); ++e) binv_[e] = 0.0;
+    for (int b = 0; b < s; ++b) {
+      double* row = &binv_[static_cast<std::size_t>(pos_s_[b] * m)];
+      for (int a = 0; a < s; ++a) row[rows_u_[a]] = minv_[static_cast<std::size_t>(b * s + a)];
+    }
+    for (int k = 0; k < m; ++k) {
+      const int v = head_[k];
+      if (v < n_) continue;
+      const int i = v - n_;
+      double* row = &binv_[static_cast<std::size_t>(k * m)];
+      row[i] = 1.0;
+      for (int a = 0; a < s; ++a) {
+        double acc = 0.0;
+        for (int b = 0; b < s; ++b)
+          acc += A_[static_cast<std::ptrdiff_t>(head_[pos_s_[b]]) * lda_ + i] * minv_[static_cast<std::size_t>(b * s + a)];
+        row[rows_u_[a]] = -acc;
       }
     }
     return true;
@@ -401,7 +436,9 @@ class SimplexKernel {
   int lda_ = 0;
   const double* b_ = nullptr;
   bool has_basis_ = false;
-  std::vector<double> binv_, work_;  // row-major m x m
+  std::vector<double> binv_, work_, minv_;  // row-major m x m (work_, minv_: refactor scratch)
+  std::vector<int> pos_s_, rows_u_;  // refactor: structural basis positions, uncovered rows
+  std::vector<unsigned char> covered_;  // refactor: rows with a basic logical
   std::vector<int> head_;            // basic variable of each row
   std::vector<double> cb_, y_, alpha_, rhs_;
   std::vector<double> x_, lo_, hi_, c_;  // n structurals then m logicals
