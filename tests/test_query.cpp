@@ -35,7 +35,7 @@ RobotSetup& panda() {
 }
 
 // A coarse hedgehog of the shipped Panda, without the Cartesian cap (written and read back).
-HedgehogFile hedgehog(HedgehogKind kind) {
+MappedHedgehog hedgehog(HedgehogKind kind) {
   HedgehogOptions o;
   o.grid.kind = kind;
   o.grid.d = GridAxis{0, 0.1, 13};
@@ -50,7 +50,7 @@ HedgehogFile hedgehog(HedgehogKind kind) {
   ::mkdir(kDir.c_str(), 0755);
   const std::string path = kDir + "/hh_" + kind_name(kind) + ".tkb";
   write_hedgehog(path, h, hedgehog_metadata(o, setup, panda().robot, panda().limits_path), panda().robot.joint_names());
-  return read_hedgehog(path);
+  return map_hedgehog(path);
 }
 
 brt::BrtFile brt_file(double drag, const std::string& name, double vr_max = 4.0) {
@@ -124,20 +124,20 @@ double own_landing_error(const query::QueryThrow& t, const Eigen::Vector3d& targ
   return (land - target.head<2>()).norm();
 }
 
-query::ThrowQuery make_query(const HedgehogFile& hh, const brt::BrtFile& b, Method m, Matcher match = Matcher::indexed,
+query::ThrowQuery make_query(const MappedHedgehog& hh, const brt::BrtFile& b, Method m, Matcher match = Matcher::indexed,
                              bool all = false) {
   query::QueryOptions o;
   o.method = m;
   o.matcher = match;
   o.all = all;
-  return query::ThrowQuery(hh, b, panda().robot, limits(), o);
+  return query::ThrowQuery(hh.view, b, panda().robot, limits(), o);
 }
 
 class QueryTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    fixed_ = new HedgehogFile(hedgehog(HedgehogKind::fixed));
-    mobile_ = new HedgehogFile(hedgehog(HedgehogKind::mobile));
+    fixed_ = new MappedHedgehog(hedgehog(HedgehogKind::fixed));
+    mobile_ = new MappedHedgehog(hedgehog(HedgehogKind::mobile));
     brt_ = new brt::BrtFile(brt_file(0, "brt.tkb"));
   }
   static void TearDownTestSuite() {
@@ -146,17 +146,17 @@ class QueryTest : public ::testing::Test {
     delete brt_;
     std::system(("rm -rf " + kDir).c_str());
   }
-  static HedgehogFile* fixed_;
-  static HedgehogFile* mobile_;
+  static MappedHedgehog* fixed_;
+  static MappedHedgehog* mobile_;
   static brt::BrtFile* brt_;
 };
-HedgehogFile* QueryTest::fixed_ = nullptr;
-HedgehogFile* QueryTest::mobile_ = nullptr;
+MappedHedgehog* QueryTest::fixed_ = nullptr;
+MappedHedgehog* QueryTest::mobile_ = nullptr;
 brt::BrtFile* QueryTest::brt_ = nullptr;
 
 TEST_F(QueryTest, FourMatchersReturnTheSameCandidates) {
   for (Method m : {Method::expanded, Method::direct, Method::mobile}) {
-    const HedgehogFile& hh = m == Method::expanded ? *fixed_ : *mobile_;
+    const MappedHedgehog& hh = m == Method::expanded ? *fixed_ : *mobile_;
     std::vector<query::ThrowQuery> qs;
     for (Matcher k : {Matcher::iterative, Matcher::sorted, Matcher::vectorized, Matcher::indexed})
       qs.push_back(make_query(hh, *brt_, m, k));
@@ -177,6 +177,40 @@ TEST_F(QueryTest, FourMatchersReturnTheSameCandidates) {
     }
     EXPECT_GT(total, 0) << "no candidate at all: the comparison would be empty";
   }
+}
+
+TEST_F(QueryTest, BestOnlyMatchFindsTheSameBestStates) {
+  const HedgehogView& h = fixed_->view;
+  const query::BrtIndex index(brt_->states, brt_->rows, h.grid.z, h.grid.gamma, query::BrtBinning{});
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0, 1);
+  int64_t matched = 0;
+  for (int round = 0; round < 40; ++round) {
+    const double z_B = -1.5 + 2 * u(rng);
+    std::vector<query::SlotQuery> qs;
+    for (int k = 0; k < 200; ++k) {
+      query::SlotQuery q;
+      q.slot = k;
+      q.iz = static_cast<int64_t>(u(rng) * h.grid.z.count) % h.grid.z.count;
+      q.ig = static_cast<int64_t>(u(rng) * h.grid.gamma.count) % h.grid.gamma.count;
+      const double r = 3 * u(rng);
+      q.dist_lo = r - 0.05, q.dist_hi = r + 0.05;
+      q.v_below = 1 + 3 * u(rng);
+      qs.push_back(q);
+    }
+    const auto all = query::match(Matcher::indexed, index, z_B, qs);
+    const auto best = query::match_best(index, z_B, qs);
+    ASSERT_EQ(best.size(), all.size());
+    for (size_t i = 0; i < all.size(); ++i) {
+      EXPECT_EQ(best[i].slot, all[i].slot);
+      EXPECT_EQ(best[i].row, all[i].row);
+      EXPECT_EQ(best[i].v, all[i].v);
+      EXPECT_EQ(best[i].dist, all[i].dist);
+      EXPECT_LE(best[i].pairs, all[i].pairs);
+    }
+    matched += static_cast<int64_t>(all.size());
+  }
+  EXPECT_GT(matched, 100) << "too few matches for the comparison to mean anything";
 }
 
 TEST_F(QueryTest, PlansAgreeAcrossMatchers) {

@@ -214,7 +214,7 @@ int body(int argc, char** argv) {
   }
 
   // Load and cross-check the files before reading any target from stdin.
-  const throwkit::HedgehogFile hh = throwkit::read_hedgehog(hh_path);
+  const throwkit::MappedHedgehog hh = throwkit::map_hedgehog(hh_path);
   const throwkit::brt::BrtFile brt = throwkit::brt::read_brt(brt_path);
   cli::RobotOptions chain = robot_opts;  // the hedgehog's chain unless --base/--tip say otherwise
   if (chain.base.empty()) chain.base = meta_or(hh.meta, "base", "");
@@ -237,7 +237,7 @@ int body(int argc, char** argv) {
     lim.speed_cap = std::strtod(meta_or(hh.meta, "cap", "inf"), nullptr);
     lim.rotation_cap = rs.profile.cart_rot_speed_max;
   }
-  q::ThrowQuery query(hh, brt, rs.robot, lim, opt);
+  q::ThrowQuery query(hh.view, brt, rs.robot, lim, opt);
   const int dof = query.dof();
   const bool mobile = opt.method == q::Method::mobile;
 

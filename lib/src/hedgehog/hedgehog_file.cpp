@@ -168,11 +168,11 @@ void write_hedgehog(const std::string& path, const Hedgehog& h, const Metadata& 
   w.write(path);
 }
 
-HedgehogFile read_hedgehog(const std::string& path) {
-  const tkb::File f = tkb::open(path, hedgehog_schema());
-  HedgehogFile out;
+MappedHedgehog map_hedgehog(const std::string& path) {
+  MappedHedgehog out{tkb::open(path, hedgehog_schema()), {}, {}, {}, nullptr, {}};
+  const tkb::File& f = out.file;
   out.meta = f.metadata();
-  Hedgehog& h = out.hedgehog;
+  HedgehogView& h = out.view;
   const std::string kind = f.meta_required("kind");
   if (kind == "fixed") h.grid.kind = HedgehogKind::fixed;
   else if (kind == "mobile") h.grid.kind = HedgehogKind::mobile;
@@ -199,26 +199,45 @@ HedgehogFile read_hedgehog(const std::string& path) {
   dshape.push_back(h.dof);
   check_shape(f, f.require("dq_max", tkb::DType::f64), dshape);
 
-  auto vmax = f.vector<double>("vmax");
-  auto cfg = f.vector<int32_t>("config");
-  auto mesh = f.vector<int64_t>("config_mesh_index");
-  auto configs = f.vector<double>("configs");
-  auto tip = f.vector<double>("tip_pos");
-  auto dq = f.vector<double>("dq_max");
-  h.vmax.assign(vmax.data(), vmax.data() + vmax.size());
-  h.config_mesh.assign(mesh.data(), mesh.data() + mesh.size());
+  const auto vmax = f.vector<double>("vmax");
+  const auto cfg = f.vector<int32_t>("config");
+  const auto mesh = f.vector<int64_t>("config_mesh_index");
   for (int64_t r = 1; r < M; ++r)
-    if (h.config_mesh[r] <= h.config_mesh[r - 1]) throw file_error(path, "config_mesh_index is not strictly ascending");
-  h.configs.assign(configs.data(), configs.data() + configs.size());
-  h.tip_pos.assign(tip.data(), tip.data() + tip.size());
-  h.dq_max.assign(dq.data(), dq.data() + dq.size());
-  h.slot_mesh.resize(cfg.size());
-  for (Eigen::Index s = 0; s < cfg.size(); ++s) {
+    if (mesh(r) <= mesh(r - 1)) throw file_error(path, "config_mesh_index is not strictly ascending");
+  for (Eigen::Index s = 0; s < cfg.size(); ++s)
     if (cfg(s) < -1 || cfg(s) >= M) throw file_error(path, "config index " + std::to_string(cfg(s)) + " out of range");
-    h.slot_mesh[s] = cfg(s) < 0 ? -1 : h.config_mesh[cfg(s)];
-  }
-  h.counts.mesh = meta_int(f, "mesh_size", 0);
-  for (const HedgehogCountKey& c : hedgehog_count_keys()) h.counts.*c.field = meta_int(f, c.key, 0);
+  h.slots = vmax.size();
+  h.configs_count = M;
+  h.vmax = vmax.data();
+  h.config_row = cfg.data();
+  h.dq_max = f.vector<double>("dq_max").data();
+  h.configs = f.vector<double>("configs").data();
+  h.tip_pos = f.vector<double>("tip_pos").data();
+  out.config_mesh = mesh.data();
+  out.counts.mesh = meta_int(f, "mesh_size", 0);
+  for (const HedgehogCountKey& c : hedgehog_count_keys()) out.counts.*c.field = meta_int(f, c.key, 0);
+  return out;
+}
+
+HedgehogFile read_hedgehog(const std::string& path) {
+  const MappedHedgehog m = map_hedgehog(path);
+  const HedgehogView& v = m.view;
+  HedgehogFile out;
+  out.meta = m.meta;
+  out.joint_names = m.joint_names;
+  Hedgehog& h = out.hedgehog;
+  h.grid = v.grid;
+  h.keep = v.keep;
+  h.dof = v.dof;
+  h.counts = m.counts;
+  const size_t S = static_cast<size_t>(v.slots), M = static_cast<size_t>(v.configs_count), n = static_cast<size_t>(v.dof);
+  h.vmax.assign(v.vmax, v.vmax + S);
+  h.config_mesh.assign(m.config_mesh, m.config_mesh + M);
+  h.configs.assign(v.configs, v.configs + M * n);
+  h.tip_pos.assign(v.tip_pos, v.tip_pos + M * 3);
+  h.dq_max.assign(v.dq_max, v.dq_max + S * n);
+  h.slot_mesh.resize(S);
+  for (size_t s = 0; s < S; ++s) h.slot_mesh[s] = v.config_row[s] < 0 ? -1 : h.config_mesh[v.config_row[s]];
   return out;
 }
 

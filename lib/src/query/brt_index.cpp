@@ -46,6 +46,7 @@ BrtIndex::BrtIndex(const double* states, int64_t rows, const GridAxis& z, const 
   if (nb_ == kMaxBuckets) w_ = (hi - lo) / static_cast<double>(kMaxBuckets - 1) * (1 + 1e-12);
   by_dist_.resize(states_.size());
   offset_.resize(states_.size());
+  min_v_.resize(states_.size());
   for (size_t g = 0; g < states_.size(); ++g) {
     auto& v = states_[g];
     // Counting sort into buckets, then each bucket by distance.
@@ -57,10 +58,14 @@ BrtIndex::BrtIndex(const double* states, int64_t rows, const GridAxis& z, const 
     d.resize(v.size());
     std::vector<int64_t> fill(off.begin(), off.end() - 1);
     for (const auto& e : v) d[fill[bucket_of(e.dz)]++] = e;
-    for (int64_t b = 0; b < nb_; ++b)
+    auto& mv = min_v_[g];
+    mv.assign(static_cast<size_t>(nb_), INFINITY);
+    for (int64_t b = 0; b < nb_; ++b) {
       std::sort(d.begin() + off[b], d.begin() + off[b + 1], [](const BrtEntry& a, const BrtEntry& c) {
         return a.dist != c.dist ? a.dist < c.dist : a.row < c.row;
       });
+      for (int64_t k = off[b]; k < off[b + 1]; ++k) mv[b] = std::min(mv[b], d[k].v);
+    }
   }
 }
 

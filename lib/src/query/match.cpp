@@ -127,7 +127,10 @@ std::vector<SlotMatch> match_vectorized(const BrtIndex& index, double z_B, const
 
 // throwkit's: the slot's dz window covers a few buckets of its pitch cell; in each, the
 // distance window is found by bisection; only the two end buckets need the exact height test.
-std::vector<SlotMatch> match_indexed(const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries) {
+// Buckets with no state slower than the slot needs are skipped; best_only also skips those
+// that cannot beat the best state found so far (their states are then not counted in pairs).
+std::vector<SlotMatch> match_indexed(const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries,
+                                     bool best_only) {
   std::vector<SlotMatch> out;
   for (const SlotQuery& q : queries) {
     SlotMatch m;
@@ -136,6 +139,8 @@ std::vector<SlotMatch> match_indexed(const BrtIndex& index, double z_B, const st
     const int64_t b0 = index.bucket_of(wlo), b1 = index.bucket_of(whi);
     const double inner_lo = wlo + 4 * BrtIndex::kWindowSlack, inner_hi = whi - 4 * BrtIndex::kWindowSlack;
     for (int64_t b = b0; b <= b1; ++b) {
+      const double slowest = index.bucket_min_v(q.ig, b);
+      if (!(slowest < q.v_below) || (best_only && m.row >= 0 && slowest > m.v)) continue;
       const BrtEntry* first = index.bucket_begin(q.ig, b);
       const BrtEntry* last = index.bucket_end(q.ig, b);
       first = std::upper_bound(first, last, q.dist_lo, [](double x, const BrtEntry& e) { return x < e.dist; });
@@ -164,7 +169,11 @@ std::vector<SlotMatch> match(Matcher m, const BrtIndex& index, double z_B, const
     case Matcher::vectorized: return match_vectorized(index, z_B, queries);
     case Matcher::indexed: break;
   }
-  return match_indexed(index, z_B, queries);
+  return match_indexed(index, z_B, queries, false);
+}
+
+std::vector<SlotMatch> match_best(const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries) {
+  return match_indexed(index, z_B, queries, true);
 }
 
 }  // namespace throwkit::query

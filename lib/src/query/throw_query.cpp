@@ -73,8 +73,7 @@ struct Cell {
 
 struct ThrowQuery::Impl {
   QueryOptions opt;
-  Hedgehog h;
-  std::vector<int32_t> config_of;
+  HedgehogView h;
   int n = 0;
   int64_t nd = 1, nz = 1, np = 1, ng = 1, K = 1;
   RevoluteChain chain;
@@ -91,17 +90,16 @@ struct ThrowQuery::Impl {
   double vmax_all = 0;
   double d_min = INFINITY;  // smallest d of a non-empty cell [m]
 
-  Impl(const HedgehogFile& hf, const brt::BrtFile& brt, const RobotModel& robot, const ThrowLimits& limits,
+  Impl(const HedgehogView& hv, const brt::BrtFile& brt, const RobotModel& robot, const ThrowLimits& limits,
        const QueryOptions& o)
       : opt(o),
-        h(hf.hedgehog),
-        config_of(hf.hedgehog.config_index()),
+        h(hv),
         n(robot.dof()),
         chain(RevoluteChain::from_kdl(robot.chain())),
         axis(chain.links()[0].t.head<2>()),
         flight{brt.gravity, brt.drag, flight::kDefaultTolerance},
-        index(brt.states, brt.rows, hf.hedgehog.grid.z, hf.hedgehog.grid.gamma, o.brt_bin,
-              hf.hedgehog.vmax.empty() ? 0.0 : *std::max_element(hf.hedgehog.vmax.begin(), hf.hedgehog.vmax.end()) - o.margin),
+        index(brt.states, brt.rows, hv.grid.z, hv.grid.gamma, o.brt_bin,
+              hv.slots == 0 ? 0.0 : *std::max_element(hv.vmax, hv.vmax + hv.slots) - o.margin),
         solver(chain, limits, flight, axis),
         checker(robot, limits, flight),
         lim(limits) {
@@ -127,9 +125,9 @@ struct ThrowQuery::Impl {
   int64_t slot(int64_t id, int64_t iz, int64_t ip, int64_t ig, int64_t k) const {
     return (((id * nz + iz) * np + ip) * ng + ig) * K + k;
   }
-  const double* config(int64_t s) const { return &h.configs[static_cast<size_t>(config_of[s]) * n]; }
+  const double* config(int64_t s) const { return &h.configs[static_cast<size_t>(h.config_row[s]) * n]; }
   Eigen::Vector3d tip(int64_t s) const {
-    const double* t = &h.tip_pos[static_cast<size_t>(config_of[s]) * 3];
+    const double* t = &h.tip_pos[static_cast<size_t>(h.config_row[s]) * 3];
     return {t[0], t[1], t[2]};
   }
   // (ip, ig) of a slot.
@@ -181,7 +179,7 @@ struct ThrowQuery::Impl {
           for (int64_t k = 0; k < K; ++k) {
             const int64_t s = slot(0, iz, ip, ig, k);
             const double vb = h.vmax[s] - opt.margin;
-            if (!(h.vmax[s] > 0 && vb > 0) || config_of[s] < 0) continue;
+            if (!(h.vmax[s] > 0 && vb > 0) || h.config_row[s] < 0) continue;
             if (opt.method == Method::mobile) {
               out.push_back({s, iz, ig, -INFINITY, INFINITY, vb});
               continue;
@@ -323,7 +321,7 @@ struct ThrowQuery::Impl {
         ++next;
         qs.clear();
         cell_queries(cells[order[order.size() - next].second], r_B, qs, &z_B);
-        const auto ms = match(Matcher::indexed, index, z_B, qs);
+        const auto ms = match_best(index, z_B, qs);
         res.n_candidates += static_cast<int64_t>(ms.size());
         push(heap, ms);
       }
@@ -397,15 +395,15 @@ struct ThrowQuery::Impl {
   }
 };
 
-ThrowQuery::ThrowQuery(const HedgehogFile& hf, const brt::BrtFile& brt, const RobotModel& robot,
+ThrowQuery::ThrowQuery(const HedgehogView& hv, const brt::BrtFile& brt, const RobotModel& robot,
                        const ThrowLimits& limits, const QueryOptions& o) {
-  const bool fixed = hf.hedgehog.grid.kind == HedgehogKind::fixed;
+  const bool fixed = hv.grid.kind == HedgehogKind::fixed;
   if ((o.method == Method::expanded) != fixed)
-    throw input_error(std::string("the hedgehog is of kind ") + kind_name(hf.hedgehog.grid.kind) + ", method " +
+    throw input_error(std::string("the hedgehog is of kind ") + kind_name(hv.grid.kind) + ", method " +
                       (o.method == Method::expanded ? "expanded needs a fixed" : o.method == Method::direct ? "direct needs a mobile" : "mobile needs a mobile") +
                       " hedgehog");
-  if (hf.hedgehog.dof != robot.dof())
-    throw input_error("the hedgehog has " + std::to_string(hf.hedgehog.dof) + " joints, the robot " + std::to_string(robot.dof()));
+  if (hv.dof != robot.dof())
+    throw input_error("the hedgehog has " + std::to_string(hv.dof) + " joints, the robot " + std::to_string(robot.dof()));
   if (!(o.tol > 0) || !std::isfinite(o.tol))
     throw ValueError("tol", "distance window tol must be > 0 [m], got " + format_double(o.tol));
   if (!(o.margin >= 0) || !std::isfinite(o.margin))
@@ -423,13 +421,13 @@ ThrowQuery::ThrowQuery(const HedgehogFile& hf, const brt::BrtFile& brt, const Ro
     RevoluteChain::from_kdl(robot.chain()).joint_axis(q0.data(), 0, p, dir);
     if (std::fabs(dir.z()) < 1 - 1e-9) throw input_error("the robot's first joint is not vertical: the fixed-base method needs it");
   }
-  impl_ = std::make_unique<Impl>(hf, brt, robot, limits, o);
+  impl_ = std::make_unique<Impl>(hv, brt, robot, limits, o);
   // The BRT's speeds must reach below the hedgehog's: otherwise nothing can ever match. The
   // index keeps only states slower than the fastest slot less the margin.
   bool any = false;
-  for (int64_t g = 0; g < hf.hedgehog.grid.gamma.count && !any; ++g) any = !impl_->index.states(g).empty();
+  for (int64_t g = 0; g < hv.grid.gamma.count && !any; ++g) any = !impl_->index.states(g).empty();
   if (!any) {
-    const auto& ga = hf.hedgehog.grid.gamma;
+    const auto& ga = hv.grid.gamma;
     throw input_error("no BRT state with a pitch in the hedgehog's " + format_double(ga.value(0) * 180 / M_PI) + ".." +
                       format_double(ga.value(ga.count - 1) * 180 / M_PI) + " deg is slower than its fastest slot, " +
                       format_double(impl_->vmax_all) + " m/s, less the margin " + format_double(o.margin) +

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "throwkit/hedgehog/hedgehog_build.hpp"
+#include "throwkit/hedgehog/hedgehog_view.hpp"
+#include "throwkit/io/tkb.hpp"
 
 namespace throwkit {
 
@@ -31,7 +33,22 @@ Metadata hedgehog_metadata(const HedgehogOptions& opt, const HedgehogSetup& setu
 void write_hedgehog(const std::string& path, const Hedgehog& h, const Metadata& meta,
                     const std::vector<std::string>& joint_names);
 
-//! Reads and validates PATH (the schema, shapes against the grids); file_error on any inconsistency.
+//! A validated HEDGEHOG file kept mapped: `view` points into `file` (move the whole struct, never
+//! copy the view out of it).
+struct MappedHedgehog {
+  tkb::File file;
+  HedgehogView view;
+  Metadata meta;
+  std::vector<std::string> joint_names;
+  const int64_t* config_mesh = nullptr;  //!< [M] mesh index of each configs row, ascending
+  HedgehogCounts counts;
+};
+
+//! Opens and validates PATH (the schema, shapes against the grids, config rows in range, mesh
+//! indices ascending) without copying its arrays; file_error on any inconsistency.
+MappedHedgehog map_hedgehog(const std::string& path);
+
+//! The same checks, then the arrays copied into a Hedgehog (for merging and rewriting).
 HedgehogFile read_hedgehog(const std::string& path);
 
 //! Reads shards and merges them into what the unsharded build gives. Refuses (file_error, exit 3)

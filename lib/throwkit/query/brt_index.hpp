@@ -61,6 +61,9 @@ class BrtIndex {
   int64_t buckets() const { return nb_; }
   const BrtEntry* bucket_begin(int64_t g, int64_t b) const { return &by_dist_[g][offset_[g][b]]; }
   const BrtEntry* bucket_end(int64_t g, int64_t b) const { return &by_dist_[g][0] + offset_[g][b + 1]; }
+  //! Lowest speed in bucket b of pitch cell g (+inf when empty): a slot needing slower states
+  //! skips the bucket without searching it.
+  double bucket_min_v(int64_t g, int64_t b) const { return min_v_[g][b]; }
 
  private:
   GridAxis z_, gamma_;
@@ -70,6 +73,7 @@ class BrtIndex {
   int64_t nb_ = 1;
   std::vector<std::vector<BrtEntry>> states_, by_dist_;
   std::vector<std::vector<int64_t>> offset_;
+  std::vector<std::vector<double>> min_v_;
 };
 
 }  // namespace throwkit::query

@@ -40,4 +40,8 @@ struct SlotMatch {
 //! match, in query order. All matchers return identical results.
 std::vector<SlotMatch> match(Matcher m, const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries);
 
+//! The indexed matcher when only each slot's best state matters (the online search): the same
+//! slot, row, v and dist as match(), but `pairs` counts only the states it looked at.
+std::vector<SlotMatch> match_best(const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries);
+
 }  // namespace throwkit::query

@@ -72,7 +72,8 @@ class ThrowQuery {
   //! Validates that the files fit together and the method (input_error naming both values
   //! otherwise: wrong hedgehog kind for the method, BRT speeds that cannot match the hedgehog's,
   //! joints that differ) and the options (usage_error).
-  ThrowQuery(const HedgehogFile& hedgehog, const brt::BrtFile& brt, const RobotModel& robot,
+  //! `hedgehog` (e.g. map_hedgehog's view) and `brt` must outlive the object.
+  ThrowQuery(const HedgehogView& hedgehog, const brt::BrtFile& brt, const RobotModel& robot,
              const ThrowLimits& limits, const QueryOptions& options);
   ~ThrowQuery();
   ThrowQuery(ThrowQuery&&) noexcept;
