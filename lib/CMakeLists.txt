@@ -30,6 +30,7 @@ add_library(throwkit SHARED
   src/robot/robot_provenance.cpp
   src/robot/share_dir.cpp
   # lp
+  src/lp/farkas.cpp
   src/lp/lp_simplex.cpp
   src/lp/speed_dual.cpp
   src/lp/velocity_lp.cpp

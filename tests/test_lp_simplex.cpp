@@ -11,6 +11,7 @@
 #include "alloc_counter.hpp"
 #include "lp_glpk_reference.hpp"
 #include "throwkit/core/error.hpp"
+#include "throwkit/lp/farkas.hpp"
 
 using namespace throwkit;
 
@@ -166,6 +167,42 @@ TEST_P(RandomVsGlpk, SameStatusAndObjective) {
   EXPECT_GT(degenerate_steps_seen, 0);
 }
 INSTANTIATE_TEST_SUITE_P(LpSimplex, RandomVsGlpk, ::testing::Values(10, 0));
+
+// The phase-1 duals of an infeasible end prove it (farkas.hpp), and no multiplier at all, the
+// last proof or random ones, ever "proves" a problem the simplex solved feasibly.
+TEST(Farkas, PhaseOneDualsProveInfeasibilityAndNothingProvesAFeasibleProblem) {
+  const int cases = case_count(3000);
+  Gen g(77);
+  LpSimplex solver(kMaxRows, kMaxCols);
+  int infeasible = 0, proved = 0, feasible = 0;
+  Eigen::VectorXd last_proof;
+  for (int t = 0; t < cases; ++t) {
+    const LpProblem p = random_problem(g, static_cast<Kind>(t % static_cast<int>(Kind::count)));
+    const LpResult r = solver.solve(p, false);
+    if (r.status == LpStatus::infeasible) {
+      ++infeasible;
+      const Eigen::VectorXd y = solver.duals();
+      if (proves_infeasible(p, y)) {
+        ++proved;
+        last_proof = y;
+      }
+    } else if (r.status == LpStatus::optimal || r.status == LpStatus::unbounded) {
+      ++feasible;
+      if (last_proof.size() == p.rows()) {
+        EXPECT_FALSE(proves_infeasible(p, last_proof)) << "case " << t;
+      }
+      EXPECT_FALSE(proves_infeasible(p, solver.duals())) << "case " << t;
+      for (int k = 0; k < 10; ++k) {
+        Eigen::VectorXd y(p.rows());
+        for (int i = 0; i < p.rows(); ++i) y[i] = g.gauss();
+        EXPECT_FALSE(proves_infeasible(p, y)) << "case " << t << " random multiplier " << k;
+      }
+    }
+  }
+  EXPECT_GE(infeasible, cases / 10);
+  EXPECT_GE(feasible, cases / 5);
+  EXPECT_GE(proved, infeasible * 9 / 10) << proved << " of " << infeasible << " infeasible ends proved";
+}
 
 // Beale's example cycles under the textbook Dantzig rule; Bland's fallback must end it.
 TEST(LpSimplex, BealeCyclingExampleTerminates) {

@@ -101,6 +101,10 @@ Eigen::Map<const Eigen::VectorXd> LpSimplex::x() const {
   return Eigen::Map<const Eigen::VectorXd>(impl_->kernel.x(), impl_->kernel.cols());
 }
 
+Eigen::Map<const Eigen::VectorXd> LpSimplex::duals() const {
+  return Eigen::Map<const Eigen::VectorXd>(impl_->kernel.duals(), impl_->kernel.rows());
+}
+
 void LpSimplex::get_basis(LpBasis& out) const {
   const auto& k = impl_->kernel;
   if (!k.has_basis()) {

@@ -48,6 +48,7 @@ class SimplexKernel {
   int cols() const { return n_; }
   bool has_basis() const { return has_basis_; }
   const double* x() const { return x_.data(); }
+  const double* duals() const { return y_.data(); }  //!< y of the last pricing
   double* lower() { return lo_.data(); }
   double* upper() { return hi_.data(); }
   double* cost() { return c_.data(); }

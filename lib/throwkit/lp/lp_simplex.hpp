@@ -95,6 +95,10 @@ class LpSimplex {
   LpResult solve(const LpProblem& problem, bool warm = true);
   //! x of the last solve (size = its cols). Valid until the next solve.
   Eigen::Map<const Eigen::VectorXd> x() const;
+  //! Row multipliers y = B⁻ᵀc_B of the last solve's final basis (size = its rows): the duals at
+  //! an optimum; after an infeasible end, the phase-1 duals, a candidate proof for
+  //! proves_infeasible (farkas.hpp). Valid until the next solve.
+  Eigen::Map<const Eigen::VectorXd> duals() const;
   //! Copy the current basis (empty when none yet).
   void get_basis(LpBasis& out) const;
   //! Use this basis for the next warm solve (its shape must match that problem).
