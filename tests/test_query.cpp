@@ -267,7 +267,7 @@ TEST_F(QueryTest, DragThrowsLandWithin1mm) {
 
 TEST_F(QueryTest, FarTargetsAreUnreachableAndBadTargetsInvalid) {
   auto q = make_query(*fixed_, *brt_, Method::expanded);
-  for (const Eigen::Vector3d t : {Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(0, -10, 0.2), Eigen::Vector3d(7, 7, -1)}) {
+  for (const Eigen::Vector3d& t : {Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(0, -10, 0.2), Eigen::Vector3d(7, 7, -1)}) {
     const auto r = q.plan(t);
     EXPECT_EQ(r.status, query::Status::unreachable);
     EXPECT_FALSE(r.reason.empty());
@@ -287,7 +287,9 @@ TEST_F(QueryTest, DirectReachesASubsetOfExpanded) {
     n_e += re;
     n_d += rd.status == query::Status::ok;
     d_only += rd.status == query::Status::ok && !re;
-    if (rd.status == query::Status::ok) EXPECT_LE(own_landing_error(rd.throws[0], t, 9.81, 0), 1e-3);
+    if (rd.status == query::Status::ok) {
+      EXPECT_LE(own_landing_error(rd.throws[0], t, 9.81, 0), 1e-3);
+    }
   }
   std::printf("direct vs expanded on 150 random targets: direct %d, expanded %d, direct only %d\n", n_d, n_e, d_only);
   EXPECT_GT(n_e, n_d);

@@ -59,14 +59,15 @@ struct WorseFirst {  // priority queue order: highest raw margin, then lowest sl
   }
 };
 
-// Heap order of (bound, cell): the highest bound, then the lowest cell, on top.
-const auto kLowerBoundLast = [](const std::pair<double, size_t>& a, const std::pair<double, size_t>& b) {
-  return a.first != b.first ? a.first < b.first : a.second > b.second;
+// Visiting order of (bound, cell): the highest bound first, then the lowest cell.
+const auto kHigherBoundFirst = [](const std::pair<double, size_t>& a, const std::pair<double, size_t>& b) {
+  return a.first != b.first ? a.first > b.first : a.second < b.second;
 };
 
 struct Cell {
   int64_t id, iz;
   double vmax;  // largest vmax of the cell's slots
+  size_t yaws;  // its yaw rows' largest vmax are dir_vmax[yaws .. yaws + np)
 };
 
 }  // namespace
@@ -84,8 +85,11 @@ struct ThrowQuery::Impl {
   ThrowChecker checker;
   ThrowLimits lim;
   std::vector<Cell> cells;
+  std::vector<double> dir_vmax;  // per cell and yaw: the largest vmax over pitch and k
   std::vector<double> sin_phi, cos_phi;  // of the hedgehog's yaw axis
   std::vector<double> r_min_, dz_hi_;    // per-target scratch: shortest flight per d, drop per z
+  std::vector<std::pair<double, size_t>> order_;  // per-target scratch of plan()
+  std::vector<SlotQuery> qs_;
   int64_t ip_straight = 0;               // yaw closest to 0: the shortest flight of a cell
   double vmax_all = 0;
   double d_min = INFINITY;  // smallest d of a non-empty cell [m]
@@ -115,7 +119,9 @@ struct ThrowQuery::Impl {
         double best = 0;
         for (int64_t k = slot(id, iz, 0, 0, 0); k < slot(id, iz, 0, 0, 0) + np * ng * K; ++k) best = std::max(best, h.vmax[k]);
         if (best > 0) {
-          cells.push_back({id, iz, best});
+          cells.push_back({id, iz, best, dir_vmax.size()});
+          for (int64_t ip = 0; ip < np; ++ip)
+            dir_vmax.push_back(*std::max_element(h.vmax + slot(id, iz, ip, 0, 0), h.vmax + slot(id, iz, ip, 0, 0) + ng * K));
           if (g.kind == HedgehogKind::fixed) d_min = std::min(d_min, g.d.value(id));
         }
         vmax_all = std::max(vmax_all, best);
@@ -141,16 +147,19 @@ struct ThrowQuery::Impl {
   // left out: exact, the match result is the same.
   void cell_queries(const Cell& c, double r_B, std::vector<SlotQuery>& out, const double* prefilter_zB = nullptr) const {
     const double dz_hi = prefilter_zB ? index.z_cell_window(c.iz, *prefilter_zB).second : 0;
+    const double d = h.grid.d.value(c.id);
     for (int64_t ip = 0; ip < np; ++ip) {
-      const double r = flight_distance(r_B, h.grid.d.value(c.id), sin_phi[ip], cos_phi[ip]);
+      const double r = flight_distance(r_B, d, sin_phi[ip], cos_phi[ip]);
       if (!std::isfinite(r)) continue;
       const double v_lb = prefilter_zB ? min_speed(flight.gravity, std::max(0.0, r - opt.tol), dz_hi) : 0;
-      for (int64_t ig = 0; ig < ng; ++ig)
-        for (int64_t k = 0; k < K; ++k) {
-          const int64_t s = slot(c.id, c.iz, ip, ig, k);
-          const double vb = h.vmax[s] - opt.margin;
-          if (h.vmax[s] > 0 && vb > 0 && vb > v_lb) out.push_back({s, c.iz, ig, r - opt.tol, r + opt.tol, vb});
-        }
+      // No slot of the yaw row passes when its fastest does not (x - margin is monotone in x).
+      const double top = dir_vmax[c.yaws + ip] - opt.margin;
+      if (!(top > 0 && top > v_lb)) continue;
+      const int64_t s0 = slot(c.id, c.iz, ip, 0, 0);
+      for (int64_t j = 0; j < ng * K; ++j) {
+        const double vm = h.vmax[s0 + j], vb = vm - opt.margin;
+        if (vm > 0 && vb > 0 && vb > v_lb) out.push_back({s0 + j, c.iz, j / K, r - opt.tol, r + opt.tol, vb});
+      }
     }
   }
 
@@ -284,10 +293,12 @@ struct ThrowQuery::Impl {
     const Eigen::Vector2d box = T.head<2>() - axis;
     const double r_B = box.norm(), z_B = T.z();
     std::priority_queue<Candidate, std::vector<Candidate>, WorseFirst> heap;
-    std::vector<std::pair<double, size_t>> order;  // (bound, cell) for the best-first search
+    std::vector<std::pair<double, size_t>>& order = order_;  // (bound, cell) for the best-first search
+    order.clear();
     size_t next = 0;
     bool any_bound = false;
-    std::vector<SlotQuery> qs;
+    std::vector<SlotQuery>& qs = qs_;
+    qs.clear();
     if (opt.method == Method::expanded) {
       // Upper bound of the raw margin of any match in a cell: its best vmax less the lowest
       // speed any state reaching its shortest distance and highest drop has.
@@ -301,7 +312,9 @@ struct ThrowQuery::Impl {
         if (b > opt.margin) order.push_back({b, c});
       }
       any_bound = !order.empty();
-      std::make_heap(order.begin(), order.end(), kLowerBoundLast);
+      // --all visits every cell: sort once. Otherwise a target visits a few of hundreds:
+      // pick each by a linear scan (cheaper than building a heap of them all).
+      if (opt.all) std::sort(order.begin(), order.end(), kHigherBoundFirst);
       if (opt.matcher != Matcher::indexed) {  // the report's matchers see every cell at once
         for (auto& [b, c] : order) cell_queries(cells[c], r_B, qs);
         push(heap, match(opt.matcher, index, z_B, qs));
@@ -317,10 +330,14 @@ struct ThrowQuery::Impl {
     // hold until kWaiting candidates wait (every cell with all), then only when none is left.
     auto next_candidate = [&](Candidate& out) {
       while (next < order.size() && (opt.all || heap.size() < kWaiting)) {
-        std::pop_heap(order.begin(), order.end() - next, kLowerBoundLast);
-        ++next;
+        if (!opt.all) {
+          size_t best = next;
+          for (size_t k = next + 1; k < order.size(); ++k)
+            if (kHigherBoundFirst(order[k], order[best])) best = k;
+          std::swap(order[next], order[best]);
+        }
         qs.clear();
-        cell_queries(cells[order[order.size() - next].second], r_B, qs, &z_B);
+        cell_queries(cells[order[next++].second], r_B, qs, &z_B);
         const auto ms = match_best(index, z_B, qs);
         res.n_candidates += static_cast<int64_t>(ms.size());
         push(heap, ms);

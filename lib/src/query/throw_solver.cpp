@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "throwkit/lp/farkas.hpp"
 #include "throwkit/lp/lp_simplex.hpp"
 #include "throwkit/lp/velocity_lp.hpp"
 #include "throwkit/query/throw_geometry.hpp"
@@ -34,13 +35,21 @@ double fold_half(double a) {
 
 }  // namespace
 
-Eigen::VectorXd release_speed_bound(const ThrowLimits& lim, const Eigen::VectorXd& q) {
-  Eigen::VectorXd m = lim.dq_max;
-  if (lim.ddq_max.size() != m.size()) return m;
+namespace {
+// release_speed_bound into m (sized already: no allocation in the solver's loop).
+void speed_bound_into(const ThrowLimits& lim, const Eigen::VectorXd& q, Eigen::VectorXd& m) {
+  m = lim.dq_max;
+  if (lim.ddq_max.size() != m.size()) return;
   for (Eigen::Index i = 0; i < m.size(); ++i) {
     const double room = std::max(0.0, std::min(q(i) - lim.q_min(i), lim.q_max(i) - q(i)));
     m(i) = std::min(m(i), std::sqrt(2 * lim.ddq_max(i) * room));
   }
+}
+}  // namespace
+
+Eigen::VectorXd release_speed_bound(const ThrowLimits& lim, const Eigen::VectorXd& q) {
+  Eigen::VectorXd m(lim.dq_max.size());
+  speed_bound_into(lim, q, m);
   return m;
 }
 
@@ -53,11 +62,18 @@ struct ThrowSolver::Impl {
   FullSpeedLp speed_lp;
   LpSimplex box_lp;
   LpProblem box;
+  // Multipliers that proved recent rotation-capped problems infeasible: most of them are, and
+  // checking an old proof (one Aᵀy) is far cheaper than the simplex run that finds a new one.
+  static constexpr int kProofs = 4;
+  Eigen::VectorXd proofs[kProofs];
+  int next_proof = 0;
   Eigen::Matrix<double, 6, Eigen::Dynamic> J;
+  Eigen::VectorXd q, qr, dq, bound, neg_bound;  // solve()'s scratch, sized once
 
   Impl(const RevoluteChain& c, const ThrowLimits& l, const flight::Model& f, const Eigen::Vector2d& a)
       : chain(c), lim(l), flight(f), axis(a), n(c.dof()), speed_lp(c.dof()), box_lp(9 + 2 * c.dof(), c.dof() + 1),
-        box(9 + 2 * c.dof(), c.dof() + 1), J(6, c.dof()) {
+        box(9 + 2 * c.dof(), c.dof() + 1), J(6, c.dof()), q(c.dof()), qr(c.dof()), dq(c.dof()), bound(c.dof()),
+        neg_bound(c.dof()) {
     // Min-peak LP with the angular velocity boxed: x = (dq, t), max -t.
     box.sense.assign(box.rows(), RowSense::le);
     for (int k = 0; k < 3; ++k) box.sense[k] = RowSense::eq;
@@ -74,10 +90,8 @@ struct ThrowSolver::Impl {
   // (each component within cap / sqrt(3), an inner box of the ball). False when none.
   bool boxed_dq(const Eigen::Vector3d& vel, const Eigen::VectorXd& bound, Eigen::VectorXd& dq) {
     const double b = lim.rotation_cap / std::sqrt(3.0);
-    box.lower = -bound;
-    box.upper = bound;
-    box.lower.conservativeResize(n + 1);
-    box.upper.conservativeResize(n + 1);
+    box.lower.head(n) = -bound;  // sized n + 1 at construction: no allocation per call
+    box.upper.head(n) = bound;
     box.lower(n) = 0, box.upper(n) = 1;
     for (int k = 0; k < 3; ++k) {
       for (int i = 0; i < n; ++i) {
@@ -87,7 +101,13 @@ struct ThrowSolver::Impl {
       }
       box.b(k) = vel(k), box.b(3 + k) = b, box.b(6 + k) = -b;
     }
+    for (const auto& y : proofs)
+      if (y.size() && proves_infeasible(box, y)) return false;
     const LpResult r = box_lp.solve(box, true);  // same shape every call: warm start
+    if (r.status == LpStatus::infeasible && proves_infeasible(box, box_lp.duals())) {
+      proofs[next_proof] = box_lp.duals();
+      next_proof = (next_proof + 1) % kProofs;
+    }
     if (r.status != LpStatus::optimal) return false;
     dq = box_lp.x().head(n);
     return true;
@@ -170,7 +190,8 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
                         double pitch_slack, Throw& out, Drop* why) {
   Impl& m = *impl_;
   const int n = m.n;
-  Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(q_in, n);
+  Eigen::VectorXd& q = m.q;
+  q = Eigen::Map<const Eigen::VectorXd>(q_in, n);
   const Eigen::Vector3d p0 = m.chain.position(q.data());
 
   // Joint 1: aim the throw (report §2.2) or keep the configuration (§2.1).
@@ -229,7 +250,8 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
       last = Drop::palm;
       continue;
     }
-    Eigen::VectorXd qr = q;
+    Eigen::VectorXd& qr = m.qr;
+    qr = q;
     Eigen::Vector3d ap, adir;
     m.chain.joint_axis(q.data(), n - 1, ap, adir);
     const double dot = adir.dot(pose.R.col(2));
@@ -246,9 +268,11 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
     Eigen::Vector3d ptmp;
     m.chain.jacobian(qr.data(), ptmp, m.J);
     const Eigen::Vector3d u = vel / v;
-    Eigen::VectorXd dq(n);
-    const Eigen::VectorXd bound = release_speed_bound(m.lim, qr);
-    const double smax = m.speed_lp.solve(m.J.topRows<3>(), u, -bound, bound,
+    Eigen::VectorXd& dq = m.dq;
+    const Eigen::VectorXd& bound = m.bound;
+    speed_bound_into(m.lim, qr, m.bound);
+    m.neg_bound = -bound;
+    const double smax = m.speed_lp.solve(m.J.topRows<3>(), u, m.neg_bound, bound,
                                          std::numeric_limits<double>::infinity(), &dq);
     if (!(smax >= v)) {
       last = Drop::joint_speed;

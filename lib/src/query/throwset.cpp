@@ -91,7 +91,7 @@ void write_throwset(const std::string& path, const ThrowsetRun& run, const std::
 }
 
 ThrowsetFile read_throwset(const std::string& path) {
-  ThrowsetFile t{tkb::open(path, throwset_schema())};
+  ThrowsetFile t{tkb::open(path, throwset_schema()), 0, 0, {}, nullptr};
   const tkb::ArrayInfo& a = t.file.require("throws", tkb::DType::f64, 2);
   t.rows = static_cast<long>(a.shape[0]);
   t.columns = a.columns;
