@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <tuple>
 
 namespace throwkit::query {
 
@@ -132,12 +133,17 @@ std::vector<SlotMatch> match_vectorized(const BrtIndex& index, double z_B, const
 std::vector<SlotMatch> match_indexed(const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries,
                                      bool best_only) {
   std::vector<SlotMatch> out;
+  int64_t iz = -1, b0 = 0, b1 = -1;  // the height window, kept while queries share a height cell
+  double wlo = 0, whi = 0, inner_lo = 0, inner_hi = 0;
   for (const SlotQuery& q : queries) {
     SlotMatch m;
     m.slot = q.slot;
-    const auto [wlo, whi] = index.z_cell_window(q.iz, z_B);
-    const int64_t b0 = index.bucket_of(wlo), b1 = index.bucket_of(whi);
-    const double inner_lo = wlo + 4 * BrtIndex::kWindowSlack, inner_hi = whi - 4 * BrtIndex::kWindowSlack;
+    if (q.iz != iz) {
+      iz = q.iz;
+      std::tie(wlo, whi) = index.z_cell_window(iz, z_B);
+      b0 = index.bucket_of(wlo), b1 = index.bucket_of(whi);
+      inner_lo = wlo + 4 * BrtIndex::kWindowSlack, inner_hi = whi - 4 * BrtIndex::kWindowSlack;
+    }
     for (int64_t b = b0; b <= b1; ++b) {
       const double slowest = index.bucket_min_v(q.ig, b);
       if (!(slowest < q.v_below) || (best_only && m.row >= 0 && slowest > m.v)) continue;

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "throwkit/lp/farkas.hpp"
 #include "throwkit/lp/lp_simplex.hpp"
+#include "throwkit/lp/speed_dual.hpp"
 #include "throwkit/lp/velocity_lp.hpp"
 #include "throwkit/query/throw_geometry.hpp"
 
@@ -86,9 +89,33 @@ struct ThrowSolver::Impl {
     box.c(n) = -1;
   }
 
+  // Fastest tip speed s* along unit u within |dq| <= bound, and a dq* reaching it: the
+  // closed-form dual of the speed LP (speed_dual.hpp, as hedgehog-build computes vmax), the
+  // simplex when the dual's primal step is degenerate.
+  double fastest_along(const Eigen::Vector3d& u, Eigen::VectorXd& dq_star) {
+    Eigen::Vector3d e1 = u.cross(Eigen::Vector3d::UnitZ());
+    if (e1.squaredNorm() < 1e-12) e1 = u.cross(Eigen::Vector3d::UnitX());
+    e1.normalize();
+    const Eigen::Vector3d e2 = u.cross(e1);
+    double c[RevoluteChain::kMaxDof], ax[RevoluteChain::kMaxDof], ay[RevoluteChain::kMaxDof];
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d col = J.block<3, 1>(0, i);
+      c[i] = col.dot(u), ax[i] = col.dot(e1), ay[i] = col.dot(e2);
+    }
+    const SpeedDual sd = full_speed_dual(c, ax, ay, bound.data(), n);
+    if (sd.s >= 0 && full_speed_primal(sd, c, ax, ay, bound.data(), n, dq_star.data())) {
+      double s = 0;
+      for (int i = 0; i < n; ++i) s += c[i] * dq_star[i];
+      return s;
+    }
+    neg_bound = -bound;
+    return speed_lp.solve(J.topRows<3>(), u, neg_bound, bound, std::numeric_limits<double>::infinity(), &dq_star);
+  }
+
   // Joint velocity with the lowest peak ratio that moves the tip at `vel` with |w| <= cap
-  // (each component within cap / sqrt(3), an inner box of the ball). False when none.
-  bool boxed_dq(const Eigen::Vector3d& vel, const Eigen::VectorXd& bound, Eigen::VectorXd& dq) {
+  // (each component within cap / sqrt(3), an inner box of the ball) and |dq| <= bound, into
+  // dq. False when none.
+  bool boxed_dq(const Eigen::Vector3d& vel) {
     const double b = lim.rotation_cap / std::sqrt(3.0);
     box.lower.head(n) = -bound;  // sized n + 1 at construction: no allocation per call
     box.upper.head(n) = bound;
@@ -269,18 +296,15 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
     m.chain.jacobian(qr.data(), ptmp, m.J);
     const Eigen::Vector3d u = vel / v;
     Eigen::VectorXd& dq = m.dq;
-    const Eigen::VectorXd& bound = m.bound;
     speed_bound_into(m.lim, qr, m.bound);
-    m.neg_bound = -bound;
-    const double smax = m.speed_lp.solve(m.J.topRows<3>(), u, m.neg_bound, bound,
-                                         std::numeric_limits<double>::infinity(), &dq);
+    const double smax = m.fastest_along(u, dq);
     if (!(smax >= v)) {
       last = Drop::joint_speed;
       continue;
     }
     dq *= v / smax;
     if (std::isfinite(m.lim.rotation_cap) && (m.J.bottomRows<3>() * dq).norm() > m.lim.rotation_cap) {
-      if (!m.boxed_dq(vel, bound, dq)) {
+      if (!m.boxed_dq(vel)) {
         last = Drop::rotation_speed;
         continue;
       }
