@@ -28,6 +28,8 @@ class SimplexKernel {
     minv_.assign(mm, 0.0);
     pos_s_.assign(static_cast<std::size_t>(mmax_), 0);
     rows_u_.assign(static_cast<std::size_t>(mmax_), 0);
+    col_s_.assign(static_cast<std::size_t>(mmax_), nullptr);
+    arow_.assign(static_cast<std::size_t>(mmax_), 0.0);
     covered_.assign(static_cast<std::size_t>(mmax_), 0);
     head_.assign(static_cast<std::size_t>(mmax_), 0);
     cb_.assign(static_cast<std::size_t>(mmax_), 0.0);
@@ -347,9 +349,10 @@ class SimplexKernel {
     for (int i = 0; i < m; ++i)
       if (!covered_[i]) rows_u_[u++] = i;
     // W (row-major s x s) in work_, M = W^-1 built in minv_.
+    for (int b = 0; b < s; ++b) col_s_[b] = A_ + static_cast<std::ptrdiff_t>(head_[pos_s_[b]]) * lda_;
     for (int a = 0; a < s; ++a)
       for (int b = 0; b < s; ++b) {
-        work_[static_cast<std::size_t>(a * s + b)] = A_[static_cast<std::ptrdiff_t>(head_[pos_s_[b]]) * lda_ + rows_u_[a]];
+        work_[static_cast<std::size_t>(a * s + b)] = col_s_[b][rows_u_[a]];
         minv_[static_cast<std::size_t>(a * s + b)] = a == b ? 1.0 : 0.0;
       }
     for (int k = 0; k < s; ++k) {
@@ -390,10 +393,10 @@ class SimplexKernel {
       const int i = v - n_;
       double* row = &binv_[static_cast<std::size_t>(k * m)];
       row[i] = 1.0;
+      for (int b = 0; b < s; ++b) arow_[b] = col_s_[b][i];  // A_i,S
       for (int a = 0; a < s; ++a) {
         double acc = 0.0;
-        for (int b = 0; b < s; ++b)
-          acc += A_[static_cast<std::ptrdiff_t>(head_[pos_s_[b]]) * lda_ + i] * minv_[static_cast<std::size_t>(b * s + a)];
+        for (int b = 0; b < s; ++b) acc += arow_[b] * minv_[static_cast<std::size_t>(b * s + a)];
         row[rows_u_[a]] = -acc;
       }
     }
@@ -439,6 +442,8 @@ class SimplexKernel {
   bool has_basis_ = false;
   std::vector<double> binv_, work_, minv_;  // row-major m x m (work_, minv_: refactor scratch)
   std::vector<int> pos_s_, rows_u_;  // refactor: structural basis positions, uncovered rows
+  std::vector<const double*> col_s_;  // refactor: their columns of A
+  std::vector<double> arow_;          // refactor: one row of A on those columns
   std::vector<unsigned char> covered_;  // refactor: rows with a basic logical
   std::vector<int> head_;            // basic variable of each row
   std::vector<double> cb_, y_, alpha_, rhs_;
