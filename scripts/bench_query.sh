@@ -34,14 +34,14 @@ targets = {(r["target_x"], r["target_y"], r["target_z"]) for r in ok}
 err = sorted(float(r["land_err"]) for r in ok)
 q = lambda p: err[min(len(err) - 1, int(p * len(err)))] if err else float("nan")
 s = open(stats).read()
-m = re.search(r"median ([0-9.]+) us per reached target, median ([0-9.]+) us per target, batch ([0-9.]+) s = ([0-9.]+) us", s)
-med, _, batch, per = m.groups() if m else ("?", "?", "?", "?")
-print(f"| {name} | {len(targets)} | {len(ok)} | {q(0.5):.2g} | {q(0.9):.2g} | {err[-1] if err else float('nan'):.2g} | {med} | {per} |")
+m = re.search(r"median ([0-9.]+) us per reached target, median ([0-9.]+) us per target, batch ([0-9.]+) s = ([0-9.]+) us per target; reached p90 ([0-9.]+)", s)
+med, _, batch, per, p90 = m.groups() if m else ("?", "?", "?", "?", "?")
+print(f"| {name} | {len(targets)} | {len(ok)} | {q(0.5):.2g} | {q(0.9):.2g} | {err[-1] if err else float('nan'):.2g} | {med} | {p90} | {per} |")
 PYEOF
 }
 
-echo "| run | targets reached | throws | land_err p50 [m] | p90 [m] | max [m] | median us / reached target | batch us / target |"
-echo "|-----|----------------:|-------:|-----------------:|--------:|--------:|---------------------------:|------------------:|"
+echo "| run | targets reached | throws | land_err p50 [m] | p90 [m] | max [m] | median us / reached target | p90 us / reached target | batch us / target |"
+echo "|-----|----------------:|-------:|-----------------:|--------:|--------:|---------------------------:|------------------------:|------------------:|"
 run "expanded, uncapped" --hedgehog "$OUT/hh_nocap.tkb" --brt "$OUT/brt.tkb"
 run "expanded, capped (default build)" --hedgehog "$OUT/hh_cap.tkb" --brt "$OUT/brt.tkb"
 run "raw grid answers, uncapped" --hedgehog "$OUT/hh_nocap.tkb" --brt "$OUT/brt.tkb" --raw

@@ -84,7 +84,7 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "                           base and tip links\n"
       "      --format F           csv or jsonl [csv]\n"
       "      --throwset FILE      also write the verified throws as a THROWSET .tkb\n"
-      "      --stats              timing summary on stderr (per reached target, whole batch)\n"
+      "      --stats              timing summary on stderr (median, p90, p99, max per reached target; batch)\n"
       "      --match-only         time the match step alone (no throws); prints the stats only\n"
       "  -v, --verbose            why each unreachable target is unreachable (stderr)\n",
       out);
@@ -134,10 +134,12 @@ const char* meta_or(const throwkit::Metadata& m, const std::string& key, const c
   return fallback;
 }
 
-double median(std::vector<double> v) {
+// The p-quantile (0 <= p < 1) of v by rank (NaN when empty).
+double quantile(std::vector<double> v, double p) {
   if (v.empty()) return NAN;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
 }
 
 int body(int argc, char** argv) {
@@ -291,9 +293,11 @@ int body(int argc, char** argv) {
   if (stats)
     std::fprintf(stderr,
                  "hedgehog-query: stats: %zu targets, %ld reached; median %.2f us per reached target, "
-                 "median %.2f us per target, batch %.3f s = %.2f us per target\n",
-                 results.size(), reached, median(reached_us), median(all_us), batch_us * 1e-6,
-                 batch_us / static_cast<double>(results.size()));
+                 "median %.2f us per target, batch %.3f s = %.2f us per target; reached p90 %.2f, p99 %.2f, "
+                 "max %.2f us\n",
+                 results.size(), reached, quantile(reached_us, 0.5), quantile(all_us, 0.5), batch_us * 1e-6,
+                 batch_us / static_cast<double>(results.size()), quantile(reached_us, 0.9), quantile(reached_us, 0.99),
+                 reached_us.empty() ? NAN : *std::max_element(reached_us.begin(), reached_us.end()));
   if (match_only) return reached > 0 ? 0 : 1;
 
   throwkit::write_file_atomic(output, [&](const throwkit::ByteSink& sink) {
