@@ -213,6 +213,32 @@ TEST_F(QueryTest, BestOnlyMatchFindsTheSameBestStates) {
   EXPECT_GT(matched, 100) << "too few matches for the comparison to mean anything";
 }
 
+// A target's throws depend on it alone: planned after other targets (the rotation-capped LP's
+// warm starts and proofs left behind) or first, they are the same numbers.
+TEST_F(QueryTest, ThrowsDoNotDependOnTheTargetsPlannedBefore) {
+  query::ThrowLimits lim = limits();
+  lim.rotation_cap = 2.5;  // exercises the boxed LP and its history
+  lim.speed_cap = 1.7;
+  query::QueryOptions o;
+  auto a = query::ThrowQuery(fixed_->view, *brt_, panda().robot, lim, o);
+  auto b = query::ThrowQuery(fixed_->view, *brt_, panda().robot, lim, o);
+  const auto ts = random_targets(40, 23);
+  std::vector<query::TargetResult> forward;
+  for (const auto& t : ts) forward.push_back(a.plan(t));
+  int compared = 0;
+  for (size_t i = ts.size(); i-- > 0;) {
+    const auto r = b.plan(ts[i]);
+    ASSERT_EQ(r.status, forward[i].status) << "target " << i;
+    ASSERT_EQ(r.throws.size(), forward[i].throws.size());
+    for (size_t k = 0; k < r.throws.size(); ++k) {
+      EXPECT_EQ(r.throws[k].q, forward[i].throws[k].q) << "target " << i;
+      EXPECT_EQ(r.throws[k].dq, forward[i].throws[k].dq) << "target " << i;
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 5);
+}
+
 TEST_F(QueryTest, PlansAgreeAcrossMatchers) {
   auto a = make_query(*fixed_, *brt_, Method::expanded, Matcher::iterative);
   auto b = make_query(*fixed_, *brt_, Method::expanded, Matcher::indexed);

@@ -292,6 +292,7 @@ struct ThrowQuery::Impl {
     }
     const Eigen::Vector2d box = T.head<2>() - axis;
     const double r_B = box.norm(), z_B = T.z();
+    solver.forget();  // each target's throws depend on it alone (batch order, shards)
     std::priority_queue<Candidate, std::vector<Candidate>, WorseFirst> heap;
     std::vector<std::pair<double, size_t>>& order = order_;  // (bound, cell) for the best-first search
     order.clear();

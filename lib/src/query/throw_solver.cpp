@@ -145,6 +145,14 @@ ThrowSolver::ThrowSolver(const RevoluteChain& chain, const ThrowLimits& limits, 
                          const Eigen::Vector2d& axis_xy)
     : impl_(std::make_unique<Impl>(chain, limits, flight, axis_xy)) {}
 ThrowSolver::~ThrowSolver() = default;
+
+void ThrowSolver::forget() {
+  Impl& m = *impl_;
+  m.box_lp.reset();
+  m.speed_lp.reset();
+  for (auto& y : m.proofs) y.resize(0);
+  m.next_proof = 0;
+}
 ThrowSolver::ThrowSolver(ThrowSolver&&) noexcept = default;
 
 bool ThrowSolver::release_speed(double r, double h, double gamma, double* v, double* t, double* v_land,

@@ -88,6 +88,11 @@ class ThrowSolver {
   bool solve(const double* q, const Eigen::Vector3d& target, double phi, double gamma, Aim aim,
              double pitch_slack, Throw& out, Drop* why);
 
+  //! Forget what earlier solves left behind (the LPs' warm-start bases, the infeasibility
+  //! proofs). A caller that does this before each target gets throws that depend on that
+  //! target alone, not on the targets solved before it (a split batch gives the same rows).
+  void forget();
+
   //! Release speed [m/s] at pitch gamma from height h above the box over horizontal distance r,
   //! flight time and landing speed; false when the box is unreachable at that pitch or is met
   //! on the way up.
