@@ -140,3 +140,4 @@ endif()
 # The library's area stack (docs/LIBRARY.md) and that the check can fail.
 add_test(NAME check_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh)
 throwkit_cli_test(cli_hedgehog_query cli_hedgehog_query.sh)
+throwkit_cli_test(cli_query_shard cli_query_shard.sh)
