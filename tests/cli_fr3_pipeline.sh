@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The FR3 through the tools that take a robot, by path (by name: cli_robot_names.sh):
 # hedgehog-build (configurations inside the FR3's joint limits, vmax capped at its 3.0 m/s, not
-# the Panda's 1.7; shards + merge equal an unsharded build) and flip-solve on an FR3 grid.
+# the Panda's 1.7; shards + merge equal an unsharded build), flip-solve on an FR3 grid, and the
+# online half: hedgehog-query and throw-traj with the FR3.
 # Usage: cli_fr3_pipeline.sh BIN_DIR SHARE_DIR
 set -u
 bin=$1
@@ -44,5 +45,30 @@ rows=$(($(wc -l <"$tmp/flips.csv") - 1))
 awk -F, 'NR > 1 && ($6 < 0.5445 || $6 > 4.5169 || $4 > -0.1518 || $4 < -3.0421) { bad++ } END { exit bad > 0 }' \
   "$tmp/flips.csv" || fail "FR3 flips outside joint limits"
 
+# The online half on the FR3: hedgehog-query (throws verified inside the FR3's joint limits)
+# and throw-traj on its THROWSET; the Panda refused with the FR3 hedgehog.
+"$bin/brt-gen" -q --land-vr 0.2:0.1:4 --land-vz -7:0.1:-0.5 -o "$tmp/brt.tkb" || fail "brt-gen"
+printf '%s\n' "1 0.4 0" "1.4 -0.6 -0.3" "0.8 1 0.2" "-1.2 0.5 -0.5" "1.8 0 -1" "0 -1.5 0" >"$tmp/targets.txt"
+"$bin/hedgehog-query" "${FR3[@]}" --hedgehog "$tmp/fr3.tkb" --brt "$tmp/brt.tkb" --targets "$tmp/targets.txt" \
+  --stoppable -q -o "$tmp/throws.csv" --throwset "$tmp/throws.tkb" || fail "FR3 hedgehog-query found no throw"
+reached=$(grep -c ',ok,' "$tmp/throws.csv")
+[ "$reached" -ge 2 ] || fail "FR3 hedgehog-query: $reached of 6 targets reached"
+awk -F, 'NR > 1 && $4 == "ok" {
+  split("-2.7437 -1.7837 -2.9007 -3.0421 -2.8065 0.5445 -3.0159", lo, " ")
+  split("2.7437 1.7837 2.9007 -0.1518 2.8065 4.5169 3.0159", hi, " ")
+  for (i = 1; i <= 7; i++) if ($(5 + i) < lo[i] - 1e-9 || $(5 + i) > hi[i] + 1e-9) bad++
+  if ($27 > 1e-6 || $29 > 1 + 1e-9) bad++ }
+  END { exit bad > 0 }' "$tmp/throws.csv" || fail "FR3 throws outside its limits or not verified"
+"$bin/throw-traj" --robot fr3 -i "$tmp/throws.tkb" -q -o "$tmp/traj.tkb" 2>"$tmp/traj.err"
+rc=$?
+[ $rc -eq 0 ] || [ $rc -eq 1 ] || fail "FR3 throw-traj exit $rc: $(head -c 300 "$tmp/traj.err")"
+"$bin/hedgehog-query" --hedgehog "$tmp/fr3.tkb" --brt "$tmp/brt.tkb" --target 1,0.4,0 -q >/dev/null 2>"$tmp/err"
+rc=$?
+[ $rc -eq 3 ] && grep -q "unknown link 'fr3_link0'" "$tmp/err" || fail "the Panda with an FR3 hedgehog: exit $rc, $(cat "$tmp/err")"
+"$bin/hedgehog-query" --base panda_link0 --tip panda_grasptarget --hedgehog "$tmp/fr3.tkb" --brt "$tmp/brt.tkb" \
+  --target 1,0.4,0 -q >/dev/null 2>"$tmp/err"
+rc=$?
+[ $rc -eq 3 ] && grep -q 'SHA-256' "$tmp/err" || fail "the Panda's chain with an FR3 hedgehog: exit $rc, $(cat "$tmp/err")"
+
 [ $fails -eq 0 ] || { echo "$fails failure(s)"; exit 1; }
-echo "cli_fr3_pipeline: OK (FR3 vmax max $fr3_max m/s, Panda $panda_max m/s, $rows FR3 flips)"
+echo "cli_fr3_pipeline: OK (FR3 vmax max $fr3_max m/s, Panda $panda_max m/s, $rows FR3 flips, $reached of 6 FR3 query targets)"
