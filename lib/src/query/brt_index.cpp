@@ -18,7 +18,7 @@ BrtIndex::BrtIndex(const double* states, int64_t rows, const GridAxis& z, const 
                    const BrtBinning& binning, double v_limit, double bucket)
     : z_(z), gamma_(gamma), bin_(binning), rows_(rows) {
   if (!(bucket >= 0)) throw ValueError("dz_bucket", "dz bucket width must be >= 0 [m], got " + format_double(bucket));
-  w_ = bucket > 0 ? bucket : (z.count > 1 && z.step > 0 ? z.step / 4 : 0.0125);
+  w_ = bucket > 0 ? bucket : (z.count > 1 && z.step > 0 ? z.step : 0.05);
   states_.assign(static_cast<size_t>(gamma.count), {});
   // Pitch cells are only reachable for slopes v_z / v_r inside the axis widened by its binning;
   // the slope test (v_r > 0 in every BRT state) skips atan2 for the many states outside.

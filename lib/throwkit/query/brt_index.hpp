@@ -35,7 +35,8 @@ class BrtIndex {
  public:
   //! states: rows x 7 (brt::Column order). z and gamma: the hedgehog's axes. States as fast as
   //! v_limit or faster are left out (no slot can match them). bucket: dz bucket width [m] (> 0);
-  //! 0 picks a quarter of z's step (or 0.0125 m for a one-point z axis).
+  //! 0 picks z's step (or 0.05 m for a one-point z axis): a height window then spans two
+  //! buckets, which measured fewer instructions than quarter steps (fewer searches, same result).
   BrtIndex(const double* states, int64_t rows, const GridAxis& z, const GridAxis& gamma,
            const BrtBinning& binning, double v_limit = INFINITY, double bucket = 0);
 
