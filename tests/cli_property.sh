@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Property test (issue 8): seeded random command lines per tool, valid and invalid values
+# Property test (issue 8): seeded random command lines per tool (bottle-sim, brt-gen, flip-solve,
+# hedgehog-build, hedgehog-query, throw-traj, tk-info/tk-dump), valid and invalid values
 # mixed, small grids so valid runs stay short. Each run is capped at 10 s. Asserts: no crash,
 # no hang, a status in 0..4 and the one of the generated mistake, one stderr line for a
 # non-zero status, no file left behind on failure.
@@ -89,6 +90,63 @@ for ((i = 0; i < CASES; ++i)); do
     2) check 2 flip-solve "${args[@]}" "$(pick --land-z --vz-tol --m2 --length --cart-speed-max)" "$(bad_number)" ;;
     3) check 2 flip-solve --grid 2,4,6 --grid-step "$(pick 1e-20 1e-10 1e-6)" ;;
     4) check 3 flip-solve "${args[@]}" --limits "$T/missing.yaml" ;;
+  esac
+done
+
+# ---- hedgehog-build ----
+hb_good=("--phi -60:30:60deg" "--gamma 20:25:70deg" "--no-cartesian-limit" "--lp pinv" "--bin tolerance"
+  "--keep 2" "--threads 1" "--sv-min 0.05" "--joint-margin 0.05" "--shard 2/3" "--robot fr3")
+hb_bad=("--dq 0" "--dq -1" "--keep 0" "--threads 0" "--d 0.8:0.2:0.2" "--z 0:0:1" "--gamma 100:5:200deg"
+  "--lp nope" "--bin x" "--shard 3/2" "--shard 0/2" "--sv-min -1" "--joint-margin -0.1" "--kind mobile"
+  "--max-memory 1K")
+for ((i = 0; i < CASES; ++i)); do
+  args=(--dq 0.8 --d 0.2:0.2:0.8 --z 0.2:0.2:0.8 -q)
+  for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${hb_good[@]}")"; args+=("${a[@]}"); done
+  case $((RANDOM % 5)) in
+    0) check "0|1" hedgehog-build "${args[@]}" -o h.tkb ;;
+    1) read -ra a <<<"$(pick "${hb_bad[@]}")"; check 2 hedgehog-build "${args[@]}" "${a[@]}" -o h.tkb ;;
+    2) check 2 hedgehog-build "${args[@]}" "$(pick --dq --sv-min --joint-margin --tol)" "$(bad_number)" -o h.tkb ;;
+    3) check 3 hedgehog-build "${args[@]}" --limits "$T/missing.yaml" -o h.tkb ;;
+    4) check 4 hedgehog-build "${args[@]}" -o "$T/nodir/h.tkb" ;;
+  esac
+done
+
+# ---- hedgehog-query ----
+"$BIN/brt-gen" -q --land-vr 0.2:0.2:3 --land-vz -5:0.2:-0.5 -o "$T/qb.tkb" || fail "sample BRT for the query"
+"$BIN/hedgehog-build" -q --dq 0.6 -o "$T/qh.tkb" || fail "sample hedgehog for the query"
+head -c 1000 "$T/qh.tkb" >"$T/qtrunc.tkb"
+hq_good=("--match sorted" "--match vectorized" "--brt-bin tolerance" "--z-tol 0.02" "--gamma-tol 0.5deg"
+  "--tol 0.1" "--margin 0.05" "--select speed" "--select landing" "--all" "--max-candidates 8" "--raw"
+  "--stoppable" "--format jsonl" "--target 10,0,0" "--target 0.5,-0.5,-0.2")
+hq_bad=("--method nope" "--match x" "--tol 0" "--tol -1" "--margin -1" "--max-candidates 0" "--select x"
+  "--z-tol 0" "--gamma-tol 0" "--format xml" "--target 1,2" "--raw --method mobile" "--brt-bin x")
+for ((i = 0; i < CASES; ++i)); do
+  args=(--hedgehog "$T/qh.tkb" --brt "$T/qb.tkb" --target 1,0.4,0 -q)
+  for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${hq_good[@]}")"; args+=("${a[@]}"); done
+  case $((RANDOM % 6)) in
+    0) check "0|1" hedgehog-query "${args[@]}" -o q.csv ;;
+    1) read -ra a <<<"$(pick "${hq_bad[@]}")"; check 2 hedgehog-query "${args[@]}" "${a[@]}" -o q.csv ;;
+    2) check 2 hedgehog-query "${args[@]}" "$(pick --tol --margin --z-tol --gamma-tol)" "$(bad_number)" -o q.csv ;;
+    3) check 3 hedgehog-query "${args[@]}" --hedgehog "$(pick "$T/missing.tkb" "$T/qtrunc.tkb" "$T/qb.tkb")" -o q.csv ;;
+    4) check 3 hedgehog-query "${args[@]}" --method direct -o q.csv ;;  # a fixed hedgehog
+    5) check 4 hedgehog-query "${args[@]}" "$(pick -o --throwset)" "$T/nodir/q.out" ;;
+  esac
+done
+
+# ---- throw-traj ----
+tt_good=("--rate 500" "--release-delay 0.02" "--no-cartesian-limit" "--select duration" "--robot fr3"
+  "--start 0,-0.785398,0,-2.356194,0,1.570796,0.785398")
+tt_bad=("--rate 0" "--rate 1e6" "--release-delay -1" "--release-delay 11" "--q 1,2" "--start 0,0"
+  "--select x" "--row 0")
+for ((i = 0; i < CASES; ++i)); do
+  args=(--q 0,-0.3,0,-2.2,0,2.0,0.785 --dq 0,0.5,0,0.8,0,-0.5,0 -q)
+  for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${tt_good[@]}")"; args+=("${a[@]}"); done
+  case $((RANDOM % 5)) in
+    0) check "0|1" throw-traj "${args[@]}" -o t.tkb ;;
+    1) read -ra a <<<"$(pick "${tt_bad[@]}")"; check 2 throw-traj "${args[@]}" "${a[@]}" -o t.tkb ;;
+    2) check 2 throw-traj "${args[@]}" "$(pick --rate --release-delay)" "$(bad_number)" -o t.tkb ;;
+    3) check 3 throw-traj "${args[@]}" --limits "$T/missing.yaml" -o t.tkb ;;
+    4) check 4 throw-traj "${args[@]}" "$(pick -o --csv)" "$T/nodir/t.out" ;;
   esac
 done
 
