@@ -29,8 +29,8 @@ BrtIndex::BrtIndex(const double* states, int64_t rows, const GridAxis& z, const 
   for (int64_t r = 0; r < rows; ++r) {
     const double* s = states + r * brt::kColumns;
     const double vr = s[brt::kVr], vz = s[brt::kVz];
+    if (!(vr * vr + vz * vz < v_limit * v_limit)) continue;  // first: on capped data most are too fast
     if (vr > 0 && (vz < s_lo * vr || vz > s_hi * vr)) continue;
-    if (!(vr * vr + vz * vz < v_limit * v_limit)) continue;
     const double pitch = std::atan2(vz, vr);
     const auto [g0, g1] = bin_axis(gamma, pitch, bin_.rule, bin_.gamma_tol);
     if (g0 > g1) continue;
