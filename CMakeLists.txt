@@ -30,6 +30,16 @@ find_package(orocos_kdl REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 find_package(Threads REQUIRED)
+# MuJoCo (Debian libmujoco-dev), the sim area's physics engine. Found by header and library: the
+# package's CMake config names /usr/include/libqhull_r, which exists only with libqhull-dev.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+if(NOT MUJOCO_INCLUDE_DIR OR NOT MUJOCO_LIBRARY)
+  message(FATAL_ERROR "MuJoCo not found: install libmujoco-dev (scripts/install-deps.sh)")
+endif()
+add_library(throwkit_mujoco INTERFACE)
+target_include_directories(throwkit_mujoco INTERFACE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(throwkit_mujoco INTERFACE ${MUJOCO_LIBRARY})
 
 include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -72,6 +72,13 @@ add_library(throwkit SHARED
   src/trajectory/trajectory_csv.cpp
   src/trajectory/trajectory_file.cpp
   src/trajectory/trajectory_schema.cpp
+  # sim
+  src/sim/scene.cpp
+  src/sim/sim_batch.cpp
+  src/sim/sim_model.cpp
+  src/sim/sim_rows.cpp
+  src/sim/throw_sim.cpp
+  src/sim/trajectory_check.cpp
 )
 target_include_directories(throwkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
@@ -80,7 +87,7 @@ target_include_directories(throwkit PUBLIC
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(throwkit
   PUBLIC Eigen3::Eigen ${orocos_kdl_LIBRARIES} Threads::Threads
-  PRIVATE PkgConfig::URDFDOM throwkit_warnings)
+  PRIVATE PkgConfig::URDFDOM throwkit_mujoco throwkit_warnings)
 # Where the shipped robot models live when running from the build tree vs. installed.
 target_compile_definitions(throwkit PRIVATE
   THROWKIT_SOURCE_SHARE_DIR="${PROJECT_SOURCE_DIR}/share"

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev                      # all linear algebra
   liburdfdom-dev                     # URDF parsing
   liborocos-kdl-dev                  # kinematic chains, FK, Jacobian
+  libmujoco-dev                      # physics engine of throw-sim (MuJoCo 2.2 C API)
   libsuitesparse-dev                 # sparse factorizations (product-owner choice)
   libgtest-dev libgmock-dev          # unit tests
   libbenchmark-dev                   # benchmarks

@@ -1,0 +1,191 @@
+// The scene as MJCF text. Geometry choices and their sources: docs/sim.md.
+#include "throwkit/sim/scene.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <kdl/chain.hpp>
+#include <kdl/frames.hpp>
+
+#include "throwkit/core/format.hpp"
+#include "throwkit/core/value_error.hpp"
+
+namespace throwkit::sim {
+
+namespace {
+
+// Gripper geometry in the tip (TCP) frame of a Franka Hand: z out of the fingers, y the finger
+// axis. Published Panda hand dimensions (docs/sim.md): TCP 0.105 m from the flange, finger joints
+// 0.0584 m from the flange.
+constexpr double kHandToTcp = 0.105;
+constexpr double kFingerBase = 0.0584 - kHandToTcp;  // finger frames' z in the TCP frame
+constexpr double kPadHalf[3] = {0.01, 0.004, 0.011};  // pad half sizes x, y (thickness), z
+constexpr double kPadCentreZ = -0.0036;                // pad centre's z in the TCP frame
+constexpr double kFingerHalf[3] = {0.01, 0.006, 0.027};
+constexpr double kHandHalf[3] = {0.03, 0.1, 0.033};    // hand housing below the finger roots
+// Collision groups: arm (2) and scenery (4) touch only the object (1).
+constexpr const char* kArmBits = "contype=\"2\" conaffinity=\"0\"";
+constexpr const char* kSceneryBits = "contype=\"4\" conaffinity=\"0\"";
+constexpr const char* kObjectBits = "contype=\"1\" conaffinity=\"6\"";
+// Kinematic playback: the arm's joints get a large armature so that within one step a contact
+// moves the object, not the arm (its state is set from the trajectory before every step).
+constexpr double kArmature = 100;
+
+std::string num(double v) { return format_double(v); }
+std::string g6(double v) { return format_printf("%.6g", v); }  // in messages
+std::string vec(const KDL::Vector& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
+std::string vec3(double x, double y, double z) { return num(x) + " " + num(y) + " " + num(z); }
+std::string quat(const KDL::Rotation& r) {
+  double x, y, z, w;
+  r.GetQuaternion(x, y, z, w);
+  return num(w) + " " + num(x) + " " + num(y) + " " + num(z);
+}
+
+// A capsule from a to b (a sphere when they coincide), in the current body's frame.
+void link_geom(std::ostringstream& o, const std::string& name, const KDL::Vector& a, const KDL::Vector& b,
+               double radius) {
+  if ((b - a).Norm() < 1e-6)
+    o << "<geom name=\"" << name << "\" type=\"sphere\" size=\"" << num(radius) << "\" pos=\"" << vec(a) << "\" "
+      << kArmBits << "/>\n";
+  else
+    o << "<geom name=\"" << name << "\" type=\"capsule\" size=\"" << num(radius) << "\" fromto=\"" << vec(a) << " "
+      << vec(b) << "\" " << kArmBits << "/>\n";
+}
+
+void box_geom(std::ostringstream& o, const std::string& name, double x, double y, double z, double hx, double hy,
+              double hz, const char* bits) {
+  o << "<geom name=\"" << name << "\" type=\"box\" pos=\"" << vec3(x, y, z) << "\" size=\"" << vec3(hx, hy, hz)
+    << "\" " << bits << "/>\n";
+}
+
+void finger(std::ostringstream& o, const char* side, double sign) {
+  o << "<body name=\"finger_" << side << "\" pos=\"0 0 " << num(kFingerBase) << "\">\n"
+    << "<inertial pos=\"0 0 0\" mass=\"0.015\" diaginertia=\"1e-5 1e-5 1e-5\"/>\n"
+    << "<joint name=\"finger_joint_" << side << "\" type=\"slide\" axis=\"0 " << num(sign) << " 0\" armature=\""
+    << num(kArmature) << "\"/>\n";
+  box_geom(o, std::string("pad_") + side, 0, sign * kPadHalf[1], kPadCentreZ - kFingerBase, kPadHalf[0], kPadHalf[1],
+           kPadHalf[2], kArmBits);
+  box_geom(o, std::string("finger_") + side, 0, sign * (2 * kPadHalf[1] + kFingerHalf[1]), kFingerHalf[2],
+           kFingerHalf[0], kFingerHalf[1], kFingerHalf[2], kArmBits);
+  o << "</body>\n";
+}
+
+void require(bool ok, const char* field, const std::string& message) {
+  if (!ok) throw ValueError(field, message);
+}
+
+}  // namespace
+
+void check_scene(const SceneSpec& s) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  require(positive(s.object.radius), "object_radius", "object radius must be > 0 [m], got " + g6(s.object.radius));
+  require(positive(s.object.mass), "object_mass", "object mass must be > 0 [kg], got " + g6(s.object.mass));
+  require(s.object.radius < s.gripper.max_opening,
+          "object_radius", "object radius must be < the gripper's opening per finger " + g6(s.gripper.max_opening) +
+                               " m (the open hand must let it go), got " + g6(s.object.radius) + " m");
+  require(positive(s.box.size.x()) && positive(s.box.size.y()) && positive(s.box.size.z()), "box_size",
+          "box size must be three lengths > 0 [m], got " + g6(s.box.size.x()) + "," + g6(s.box.size.y()) + "," +
+              g6(s.box.size.z()));
+  require(positive(s.box.size.x() - 2 * s.object.radius) && positive(s.box.size.y() - 2 * s.object.radius), "box_size",
+          "box must be wider than the object (diameter " + g6(2 * s.object.radius) + " m)");
+  require(positive(s.timestep) && s.timestep <= 0.01, "timestep",
+          "time step must be in (0, 0.01] [s], got " + g6(s.timestep));
+  require(positive(s.gripper.finger_speed), "finger_speed",
+          "finger speed must be > 0 [m/s], got " + g6(s.gripper.finger_speed));
+  require(positive(s.gravity), "gravity", "gravity must be > 0 [m/s^2], got " + g6(s.gravity));
+  require(std::isfinite(s.ground_z), "ground_z", "ground height must be finite [m]");
+  require(s.ground_z <= 0, "ground_z",
+          "ground height must not be above the robot base (z = 0) [m], got " + g6(s.ground_z));
+  const ContactParams& c = s.contact;
+  require(c.friction.allFinite() && c.friction.minCoeff() >= 0 && c.friction.x() > 0, "friction",
+          "friction must be sliding > 0, torsional >= 0, rolling >= 0, got " + g6(c.friction.x()) + "," +
+              g6(c.friction.y()) + "," + g6(c.friction.z()));
+  require(positive(c.solref.x()) && positive(c.solref.y()), "solref",
+          "solref must be a time constant > 0 [s] and a damping ratio > 0, got " + g6(c.solref.x()) + "," +
+              g6(c.solref.y()));
+  require(c.solimp.allFinite() && c.solimp.x() > 0 && c.solimp.x() < 1 && c.solimp.y() > 0 && c.solimp.y() < 1 &&
+              c.solimp.z() > 0,
+          "solimp", "solimp must be d0 and dwidth in (0, 1) and a width > 0 [m], got " + g6(c.solimp.x()) + "," +
+                        g6(c.solimp.y()) + "," + g6(c.solimp.z()));
+  require(c.condim == 1 || c.condim == 3 || c.condim == 4 || c.condim == 6, "condim",
+          "contact dimensionality must be 1, 3, 4 or 6, got " + std::to_string(c.condim));
+}
+
+double default_ground_z(double lowest_target_z, const BoxSpec& box) {
+  return std::min(lowest_target_z - box.size.z() - box.wall - 0.1, 0.0);
+}
+
+void check_box_placement(const Eigen::Vector3d& t, const BoxSpec& box, double ground_z) {
+  const double hx = box.size.x() / 2 + box.wall, hy = box.size.y() / 2 + box.wall;
+  // distance from the base axis to the box's outer footprint
+  const double dx = std::max(std::abs(t.x()) - hx, 0.0), dy = std::max(std::abs(t.y()) - hy, 0.0);
+  const std::string where = "box of outer size " + g6(2 * hx) + " x " + g6(2 * hy) + " m at target (" + g6(t.x()) +
+                            ", " + g6(t.y()) + ", " + g6(t.z()) + ")";
+  if (std::hypot(dx, dy) < kBaseRadius)
+    throw ValueError("box_size", where + " intersects the robot base (radius " + g6(kBaseRadius) + " m about x = y = 0)");
+  if (t.z() - box.size.z() - box.wall < ground_z)
+    throw ValueError("ground_z", where + " reaches below the ground at z = " + g6(ground_z) + " m");
+}
+
+std::string scene_mjcf(const RobotModel& robot, const SceneSpec& s, const Eigen::Vector3d& t) {
+  std::ostringstream o;
+  const ContactParams& c = s.contact;
+  o << "<mujoco model=\"throwkit-sim\">\n"
+    << "<compiler angle=\"radian\"/>\n"
+    << "<option timestep=\"" << num(s.timestep) << "\" gravity=\"0 0 " << num(-s.gravity) << "\"/>\n"
+    << "<default><geom friction=\"" << num(c.friction.x()) << " " << num(c.friction.y()) << " " << num(c.friction.z())
+    << "\" solref=\"" << num(c.solref.x()) << " " << num(c.solref.y()) << "\" solimp=\"" << num(c.solimp.x()) << " "
+    << num(c.solimp.y()) << " " << num(c.solimp.z()) << "\" condim=\"" << c.condim << "\"/></default>\n"
+    << "<worldbody>\n"
+    << "<geom name=\"ground\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << num(s.ground_z) << "\" " << kSceneryBits
+    << "/>\n";
+  // the box: floor and four walls outside the inner size, the opening's centre at the target
+  const double hx = s.box.size.x() / 2, hy = s.box.size.y() / 2, h = s.box.size.z(), w = s.box.wall;
+  box_geom(o, "box_floor", t.x(), t.y(), t.z() - h - w / 2, hx + w, hy + w, w / 2, kSceneryBits);
+  box_geom(o, "box_wall_xp", t.x() + hx + w / 2, t.y(), t.z() - h / 2, w / 2, hy + w, h / 2, kSceneryBits);
+  box_geom(o, "box_wall_xn", t.x() - hx - w / 2, t.y(), t.z() - h / 2, w / 2, hy + w, h / 2, kSceneryBits);
+  box_geom(o, "box_wall_yp", t.x(), t.y() + hy + w / 2, t.z() - h / 2, hx, w / 2, h / 2, kSceneryBits);
+  box_geom(o, "box_wall_yn", t.x(), t.y() - hy - w / 2, t.z() - h / 2, hx, w / 2, h / 2, kSceneryBits);
+
+  // the arm: one body per KDL segment, placed by the segment's frame at q = 0, the hinge through
+  // the joint's origin about its axis, both expressed in the body's own frame
+  const KDL::Chain& chain = robot.chain();
+  const unsigned n = chain.getNrOfSegments();
+  // a link's capsule runs from its frame's origin to the next joint's origin (a joint origin is in
+  // its segment's root frame, i.e. the previous body's frame)
+  link_geom(o, "base", KDL::Vector::Zero(), chain.getSegment(0).getJoint().JointOrigin(), kLinkRadius);
+  int joint = 0;
+  for (unsigned i = 0; i < n; ++i) {
+    const KDL::Segment& seg = chain.getSegment(i);
+    const KDL::Frame f = seg.getFrameToTip();
+    const KDL::Frame inv = f.Inverse();
+    o << "<body name=\"arm_link" << i + 1 << "\" pos=\"" << vec(f.p) << "\" quat=\"" << quat(f.M) << "\">\n"
+      << "<inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"0.01 0.01 0.01\"/>\n";
+    if (seg.getJoint().getType() != KDL::Joint::None) {
+      ++joint;
+      o << "<joint name=\"arm_joint" << joint << "\" type=\"hinge\" pos=\"" << vec(inv * seg.getJoint().JointOrigin())
+        << "\" axis=\"" << vec(inv.M * seg.getJoint().JointAxis()) << "\" armature=\"" << num(kArmature) << "\"/>\n";
+    }
+    if (i + 1 < n) {
+      link_geom(o, "link" + std::to_string(i + 1), KDL::Vector::Zero(), chain.getSegment(i + 1).getJoint().JointOrigin(),
+                kLinkRadius);
+    } else {
+      // the last body's frame is the tip (TCP): flange capsule from the joint to the hand, the
+      // hand housing, the fingers and the TCP site
+      const KDL::Vector hand(0, 0, -kHandToTcp);
+      link_geom(o, "link" + std::to_string(i + 1), inv * seg.getJoint().JointOrigin(), hand, kLinkRadius);
+      box_geom(o, "hand", 0, 0, -kHandToTcp + kHandHalf[2], kHandHalf[0], kHandHalf[1], kHandHalf[2], kArmBits);
+      o << "<site name=\"tcp\" pos=\"0 0 0\"/>\n";
+      finger(o, "left", 1);
+      finger(o, "right", -1);
+    }
+  }
+  for (unsigned i = 0; i < n; ++i) o << "</body>\n";
+  o << "<body name=\"object\" pos=\"0 0 1\">\n<freejoint name=\"object_free\"/>\n"
+    << "<geom name=\"object\" type=\"sphere\" size=\"" << num(s.object.radius) << "\" mass=\"" << num(s.object.mass)
+    << "\" " << kObjectBits << "/>\n</body>\n"
+    << "</worldbody>\n</mujoco>\n";
+  return o.str();
+}
+
+}  // namespace throwkit::sim

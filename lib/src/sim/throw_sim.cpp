@@ -1,0 +1,209 @@
+// The simulation loop of one throw (docs/sim.md).
+#include "throwkit/sim/throw_sim.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+#include "throwkit/core/error.hpp"
+
+namespace throwkit::sim {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+Eigen::Vector3d object_spin_world(const mjModel* m, const mjData* d, int qadr, int dadr) {
+  (void)m;
+  // a free joint's angular velocity is in the body's own frame
+  const mjtNum* q = d->qpos + qadr + 3;
+  const Eigen::Quaterniond rot(q[0], q[1], q[2], q[3]);
+  const mjtNum* w = d->qvel + dadr + 3;
+  return rot.normalized() * Eigen::Vector3d(w[0], w[1], w[2]);
+}
+
+}  // namespace
+
+const char* first_hit_name(FirstHit h) {
+  switch (h) {
+    case FirstHit::box_floor: return "box_floor";
+    case FirstHit::box_wall: return "box_wall";
+    case FirstHit::ground: return "ground";
+    case FirstHit::none: break;
+  }
+  return "none";
+}
+
+ThrowSimulator::ThrowSimulator(const SimModel& model, const RobotModel& robot, StopRule stop)
+    : model_(model), kin_(robot), stop_(stop) {
+  d_ = mj_makeData(model_.model());
+  if (!d_) throw internal_error("MuJoCo: cannot allocate the simulation data");
+}
+
+ThrowSimulator::~ThrowSimulator() { mj_deleteData(d_); }
+
+void ThrowSimulator::attach() {
+  const mjModel* m = model_.model();
+  mj_kinematics(m, d_);
+  mj_comPos(m, d_);
+  mj_comVel(m, d_);
+  const int s = model_.tcp_site_;
+  mjtNum vel[6];  // angular then linear, in the site's frame
+  mj_objectVelocity(m, d_, mjOBJ_SITE, s, vel, 1);
+  mjtNum quat[4];
+  mju_mat2Quat(quat, d_->site_xmat + 9 * s);
+  mjtNum* q = d_->qpos + model_.object_qpos_;
+  for (int a = 0; a < 3; ++a) q[a] = d_->site_xpos[3 * s + a];
+  for (int a = 0; a < 4; ++a) q[3 + a] = quat[a];
+  mjtNum lin[3];
+  mju_mulMatVec(lin, d_->site_xmat + 9 * s, vel + 3, 3, 3);  // to the world frame
+  mjtNum* v = d_->qvel + model_.object_dof_;
+  for (int a = 0; a < 3; ++a) {
+    v[a] = lin[a];
+    v[3 + a] = vel[a];  // the ball's frame is the site's frame
+  }
+}
+
+ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Eigen::VectorXd& q_r,
+                                 const Eigen::VectorXd& dq_r, const Eigen::Vector3d& target,
+                                 const TrialSettings& trial, bool trace) {
+  if (tr.dof() != model_.dof()) throw internal_error("throw simulation: trajectory and model joint counts differ");
+  if (!(model_.target() - target).isZero(0)) model_.move_box(target);
+  const mjModel* m = model_.model();
+  const SceneSpec& spec = model_.spec();
+  mj_resetData(m, d_);
+
+  ThrowOutcome out;
+  const double rate = trial.speed_scale;  // playback rate
+  out.t_command = tr.t_gripper / rate + trial.command_shift;
+  out.t_open = out.t_command + std::max(trial.gripper_delay, 0.0);
+  out.t_release_plan = tr.t_release;  // the plan as in the file, whatever the playback rate
+  {
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, tr.dof());
+    out.p_plan = kin_.position(q_r);
+    kin_.jacobian(q_r, J);
+    out.v_plan = J.topRows<3>() * dq_r;
+    out.w_plan = J.bottomRows<3>() * dq_r;
+    const Eigen::Matrix3d R = kin_.pose(q_r).linear();
+    out.dir_plan_tcp = R.transpose() * out.v_plan.normalized();
+    out.finger_axis_z = R(2, 1);
+  }
+  const Eigen::Vector3d g(0, 0, -spec.gravity);
+  const double dt = m->opt.timestep;
+  const double r_hold = spec.object.radius;
+  const double speed = spec.gripper.finger_speed, r_open = spec.gripper.max_opening;
+  const double hx = spec.box.size.x() / 2, hy = spec.box.size.y() / 2, floor_z = target.z() - spec.box.size.z();
+  const double t_arm_end = tr.t_end / rate;
+  const double t_limit = std::max(t_arm_end, out.t_open) + stop_.max_time;
+  const int n = tr.dof();
+  const int qo = model_.object_qpos_, vo = model_.object_dof_;
+
+  bool freed = false;
+  double t_still = -1, t_ground = -1, t_trapped = -1;
+  const auto trapped = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+    return std::abs(p.x() - target.x()) < hx && std::abs(p.y() - target.y()) < hy && p.z() > floor_z &&
+           p.z() + v.squaredNorm() / (2 * spec.gravity) < target.z();
+  };
+  Eigen::Vector3d prev_pos = Eigen::Vector3d::Constant(kNaN);
+  const auto object_pos = [&] { return Eigen::Vector3d(d_->qpos[qo], d_->qpos[qo + 1], d_->qpos[qo + 2]); };
+  const auto object_vel = [&] { return Eigen::Vector3d(d_->qvel[vo], d_->qvel[vo + 1], d_->qvel[vo + 2]); };
+  const auto mark_release = [&](double t) {
+    out.t_release = t;
+    out.p_release = object_pos();
+    out.v_release = object_vel();
+    out.w_release = object_spin_world(m, d_, qo, vo);
+  };
+  long k = 0;
+  for (;; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    const trajectory::ArmState st = tr.at(rate * t);
+    for (int i = 0; i < n; ++i) {
+      d_->qpos[model_.arm_qpos_[static_cast<std::size_t>(i)]] = st.q[i];
+      d_->qvel[model_.arm_dof_[static_cast<std::size_t>(i)]] = rate * st.dq[i];
+    }
+    const double opening = std::min(r_hold + speed * std::max(t - out.t_open, 0.0), r_open);
+    const double opening_speed = (t >= out.t_open && opening < r_open) ? speed : 0.0;
+    for (int f = 0; f < 2; ++f) {
+      d_->qpos[model_.finger_qpos_[f]] = opening;
+      d_->qvel[model_.finger_dof_[f]] = opening_speed;
+    }
+    const bool held = t < out.t_open;
+    if (held) {
+      attach();
+    } else if (!freed) {
+      freed = true;
+      attach();
+      mark_release(t);
+      out.t_open = t;
+    }
+    if (trace) {
+      TracePoint p;
+      p.t = t;
+      p.pos = object_pos();
+      p.vel = object_vel();
+      p.held = held;
+      const double s = t - out.t_release_plan;
+      p.planned = s >= 0 ? Eigen::Vector3d(out.p_plan + out.v_plan * s + 0.5 * g * s * s)
+                         : Eigen::Vector3d::Constant(kNaN);
+      out.trace.push_back(p);
+    }
+    prev_pos = object_pos();
+    mj_step(m, d_);
+    const double tn = t + dt;
+    if (!freed) continue;
+
+    // contacts of this step (detected at t)
+    bool arm_contact = false;
+    for (int c = 0; c < d_->ncon; ++c) {
+      const mjContact& con = d_->contact[c];
+      const GeomRole r1 = model_.geom_role_[static_cast<std::size_t>(con.geom1)];
+      const GeomRole r2 = model_.geom_role_[static_cast<std::size_t>(con.geom2)];
+      if (r1 != GeomRole::object && r2 != GeomRole::object) continue;
+      const GeomRole other = r1 == GeomRole::object ? r2 : r1;
+      if (other == GeomRole::arm) {
+        arm_contact = true;
+      } else if (out.first_hit == FirstHit::none) {
+        out.first_hit = other == GeomRole::box_floor ? FirstHit::box_floor
+                        : other == GeomRole::box_wall ? FirstHit::box_wall
+                                                      : FirstHit::ground;
+      }
+      if (other == GeomRole::ground && t_ground < 0) t_ground = tn;
+    }
+    if (arm_contact) mark_release(tn);
+    const Eigen::Vector3d pos = object_pos();
+    if (!out.crossed && prev_pos.z() >= target.z() && pos.z() < target.z() && tn > out.t_release) {
+      const double a = (prev_pos.z() - target.z()) / (prev_pos.z() - pos.z());
+      out.crossed = true;
+      out.cross = (prev_pos + a * (pos - prev_pos)).head<2>();
+      out.land_error = (out.cross - target.head<2>()).norm();
+    }
+    const Eigen::Vector3d vel = object_vel();
+    if (vel.norm() < stop_.settle_speed) {
+      if (t_still < 0) t_still = tn;
+    } else {
+      t_still = -1;
+    }
+    if (trapped(pos, vel)) {
+      if (t_trapped < 0) t_trapped = tn;
+    } else {
+      t_trapped = -1;
+    }
+    const bool arm_done = tn >= t_arm_end;
+    const bool rested = t_still >= 0 && tn - t_still >= stop_.settle_time;
+    const bool caught = t_trapped >= 0 && tn - t_trapped >= stop_.trapped_time;
+    if ((arm_done && (rested || caught)) || (t_ground >= 0 && tn - t_ground >= stop_.after_ground) || tn >= t_limit) {
+      out.settled = rested;
+      out.in_box = t_trapped >= 0 && out.t_release < tn;
+      out.t_end = tn;
+      break;
+    }
+  }
+  out.steps = k + 1;
+  out.rest = object_pos();
+  return out;
+}
+
+}  // namespace throwkit::sim
