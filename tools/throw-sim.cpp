@@ -1,0 +1,248 @@
+// throw-sim: every planned throw of a TRAJECTORY file executed in MuJoCo (arm, gripper, ball,
+// box, ground); where the ball is released, lands and comes to rest (docs/sim.md).
+#include <getopt.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/cli.hpp"
+#include "throwkit/core/error.hpp"
+#include "throwkit/core/progress.hpp"
+#include "throwkit/io/atomic_file.hpp"
+#include "throwkit/io/row_writer.hpp"
+#include "throwkit/robot/robot.hpp"
+#include "throwkit/sim/scene.hpp"
+#include "throwkit/sim/sim_batch.hpp"
+#include "throwkit/sim/sim_model.hpp"
+#include "throwkit/sim/sim_rows.hpp"
+#include "throwkit/sim/trajectory_check.hpp"
+#include "throwkit/trajectory/trajectory_file.hpp"
+
+namespace {
+
+using throwkit::usage_error;
+namespace cli = throwkit::cli;
+namespace sim = throwkit::sim;
+namespace tj = throwkit::trajectory;
+
+const cli::Choices<throwkit::RowFormat> kFormats({throwkit::RowFormat::csv, throwkit::RowFormat::jsonl},
+                                                 throwkit::row_format_name);
+
+void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
+  std::fputs(
+      "Usage: throw-sim -i TRAJECTORY.tkb [--throw K] [options]\n"
+      "Executes every planned throw of a TRAJECTORY file (throw-traj) in the MuJoCo physics engine:\n"
+      "the arm plays the trajectory back, the ball starts held between the fingers, the fingers open\n"
+      "at the gripper command, and the ball flies into an open box centred on the throw's target.\n"
+      "One row per throw and trial: measured release vs planned, crossing of the target height,\n"
+      "resting place, in_box.\n"
+      "\n"
+      "  -i, --input FILE         TRAJECTORY .tkb (targets from its THROWSET rows)\n"
+      "      --throw K            only the K-th throw of the file (0-based) [every throw]\n"
+      "      --target X,Y,Z       box target for every throw [m] [the file's target]\n"
+      "      --box-size X,Y,H     inner box size; the floor is H below the target [0.25,0.25,0.15]\n"
+      "      --ground-z Z         ground height [m] [0.1 m below the lowest box floor, at most 0]\n"
+      "      --radius R           ball radius [m] [0.03]\n"
+      "      --mass M             ball mass [kg] [0.06]\n"
+      "      --friction A,B,C     sliding, torsional, rolling friction [MuJoCo: 1,0.005,0.0001]\n"
+      "      --solref T,D         contact time constant [s], damping ratio [MuJoCo: 0.02,1]\n"
+      "      --solimp D0,DW,W     contact impedance [MuJoCo: 0.9,0.95,0.001]\n"
+      "      --condim N           contact dimensionality 1, 3, 4 or 6 [MuJoCo: 3]\n"
+      "      --timestep S         simulation step, at most 0.01 [s] [0.001]\n"
+      "      --finger-speed V     opening speed of each finger [m/s] [0.05, Franka Hand]\n"
+      "      --gripper-delay S    from the open command to the fingers moving [s] [0]\n"
+      "      --release-delay S    issue the open command S before the trajectory's gripper time, to\n"
+      "                           compensate a gripper delay, -1..1 [s] [0]\n"
+      "      --speed-scale F      play the trajectory back at F times its speed, so the release\n"
+      "                           velocity is F times the planned one, 0 < F <= 1.5 [1]\n"
+      "      --trials N           trials per throw [1]\n"
+      "      --release-jitter S   standard deviation of the open command time per trial [s] [0]\n"
+      "      --speed-noise F      standard deviation of the relative release speed (playback rate)\n"
+      "                           per trial [0]\n"
+      "      --seed N             random seed of the trials [1]\n"
+      "      --trace FILE         CSV of the ball's path at every step (throw, trial, t, x..vz, held,\n"
+      "                           planned point-mass flight plan_x..plan_z) [none]\n"
+      "      --format F           csv or jsonl [csv]\n",
+      out);
+  cli::RobotOptions::help(out);
+  cli::ThreadsOption::help(out);
+  std_opts.help(out);
+  std::fputs(
+      "\n"
+      "A summary (share in the box, landing error) goes to stderr; with --trials > 1 also each\n"
+      "throw's success rate.\n"
+      "\n"
+      "Exit status: 0 every throw simulated, at least one trial in the box; 1 simulated, but no trial\n"
+      "ended in the box (the rows are written); 2 bad command line (unknown option, malformed number,\n"
+      "a box that intersects the robot base or reaches below the ground, --throw past the end); 3 bad\n"
+      "input file (not a TRAJECTORY, planned for another robot, a trajectory outside the joint\n"
+      "limits, a throw without a target and no --target); 4 write or internal failure.\n"
+      "\n"
+      "Example:\n"
+      "  throw-sim -i traj.tkb --trials 20 --release-jitter 0.01 -o sim.csv\n",
+      out);
+}
+
+Eigen::Vector3d vec3(const std::string& flag, const std::string& text) {
+  const std::vector<double> v = cli::parse_list(flag, text, 3);
+  return {v[0], v[1], v[2]};
+}
+
+int body(int argc, char** argv) {
+  enum {
+    kThrow = 1000, kTarget, kBox, kGround, kRadius, kMass, kFriction, kSolref, kSolimp, kCondim, kStep,
+    kFingerSpeed, kGripperDelay, kReleaseDelay, kSpeedScale, kTrials, kJitter, kNoise, kSeed, kTrace, kFormat
+  };
+  cli::RobotOptions robot_opts;
+  cli::ThreadsOption threads_opt;
+  cli::OutputOptions std_opts("result rows (CSV or JSON Lines) [stdout]", "no summary on stderr", "-");
+  cli::OptionParser args(
+      "throw-sim",
+      {{"input", required_argument, 'i'},          {"throw", required_argument, kThrow},
+       {"target", required_argument, kTarget},     {"box-size", required_argument, kBox},
+       {"ground-z", required_argument, kGround},   {"radius", required_argument, kRadius},
+       {"mass", required_argument, kMass},         {"friction", required_argument, kFriction},
+       {"solref", required_argument, kSolref},     {"solimp", required_argument, kSolimp},
+       {"condim", required_argument, kCondim},     {"timestep", required_argument, kStep},
+       {"finger-speed", required_argument, kFingerSpeed}, {"gripper-delay", required_argument, kGripperDelay},
+       {"release-delay", required_argument, kReleaseDelay}, {"speed-scale", required_argument, kSpeedScale},
+       {"trials", required_argument, kTrials},     {"release-jitter", required_argument, kJitter},
+       {"speed-noise", required_argument, kNoise}, {"seed", required_argument, kSeed},
+       {"trace", required_argument, kTrace},       {"format", required_argument, kFormat}},
+      {&robot_opts, &threads_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); }, "i:");
+
+  std::string input, trace;
+  long only = -1;
+  bool have_target = false, have_ground = false;
+  Eigen::Vector3d target_override = Eigen::Vector3d::Zero();
+  sim::SceneSpec spec;
+  sim::BatchOptions bo;
+  throwkit::RowFormat format = throwkit::RowFormat::csv;
+  int c;
+  while ((c = args.next(argc, argv)) != -1) {
+    const std::string& arg = args.arg();
+    switch (c) {
+      case 'i': input = arg; break;
+      case kThrow: only = cli::parse_int("--throw", arg, 0, 1L << 40); break;
+      case kTarget:
+        target_override = vec3("--target", arg);
+        have_target = true;
+        break;
+      case kBox: spec.box.size = vec3("--box-size", arg); break;
+      case kGround:
+        spec.ground_z = cli::parse_double("--ground-z", arg);
+        have_ground = true;
+        break;
+      case kRadius: spec.object.radius = cli::parse_double("--radius", arg); break;
+      case kMass: spec.object.mass = cli::parse_double("--mass", arg); break;
+      case kFriction: spec.contact.friction = vec3("--friction", arg); break;
+      case kSolref: {
+        const std::vector<double> v = cli::parse_list("--solref", arg, 2);
+        spec.contact.solref = {v[0], v[1]};
+        break;
+      }
+      case kSolimp: spec.contact.solimp = vec3("--solimp", arg); break;
+      case kCondim: spec.contact.condim = static_cast<int>(cli::parse_int("--condim", arg, 1, 6)); break;
+      case kStep: spec.timestep = cli::parse_double("--timestep", arg); break;
+      case kFingerSpeed: spec.gripper.finger_speed = cli::parse_double("--finger-speed", arg); break;
+      case kGripperDelay: bo.gripper_delay = cli::parse_double("--gripper-delay", arg); break;
+      case kReleaseDelay: bo.release_delay = cli::parse_double("--release-delay", arg); break;
+      case kSpeedScale: bo.speed_scale = cli::parse_double("--speed-scale", arg); break;
+      case kTrials: bo.trials = static_cast<int>(cli::parse_int("--trials", arg, 1, 1000000)); break;
+      case kJitter: bo.release_jitter = cli::parse_double("--release-jitter", arg); break;
+      case kNoise: bo.speed_noise = cli::parse_double("--speed-noise", arg); break;
+      case kSeed: bo.seed = static_cast<uint64_t>(cli::parse_int("--seed", arg, 0, 1L << 62)); break;
+      case kTrace: trace = arg; break;
+      case kFormat: format = kFormats.parse("--format", arg); break;
+    }
+  }
+  if (args.done()) return 0;
+  cli::no_more_arguments(argc, argv);
+  if (input.empty()) throw usage_error("give the trajectory file with -i FILE (see --help)");
+  const std::string& output = std_opts.output;
+  cli::require_distinct_outputs({{"-o", output}, {"--trace", trace}});
+  cli::refuse_overwriting_input("-o", output, input);
+  if (!trace.empty()) cli::refuse_overwriting_input("--trace", trace, input);
+  throwkit::require_writable_folder(output);
+  if (!trace.empty()) throwkit::require_writable_folder(trace);
+  bo.threads = threads_opt.threads;
+  bo.trace = !trace.empty();
+  sim::check_batch_options(bo);
+
+  const throwkit::RobotSetup setup = robot_opts.load();
+  const throwkit::RobotModel& robot = setup.robot;
+  tj::TrajectoryFile file = tj::read_trajectory_file(input);
+  if (only >= 0) {
+    if (only >= static_cast<long>(file.records.size()))
+      throw usage_error("--throw: throw " + std::to_string(only) + " is past the last throw (" +
+                        std::to_string(file.records.size()) + " throws)");
+    file.records = {file.records[static_cast<std::size_t>(only)]};
+  }
+  sim::check_trajectory_for_robot(file, robot, input, 1e-3);
+
+  std::vector<Eigen::Vector3d> targets;
+  double lowest = 0;
+  for (std::size_t k = 0; k < file.records.size(); ++k) {
+    const Eigen::Vector3d t = have_target ? target_override : file.records[k].target;
+    if (!t.allFinite())
+      throw throwkit::file_error(input, "throw " + std::to_string(k) +
+                                            " has no target (planned from --q/--dq); give --target X,Y,Z");
+    lowest = k == 0 ? t.z() : std::min(lowest, t.z());
+    targets.push_back(t);
+  }
+  if (!have_ground) spec.ground_z = sim::default_ground_z(lowest, spec.box);
+  sim::check_scene(spec);
+  for (const Eigen::Vector3d& t : targets) sim::check_box_placement(t, spec.box, spec.ground_z);
+
+  const sim::SimModel model(robot, spec, targets.empty() ? Eigen::Vector3d(1, 0, 0) : targets.front());
+  throwkit::Progress progress("throw-sim", !std_opts.quiet && throwkit::stderr_is_terminal());
+  progress.start("simulating", file.records.size() * static_cast<uint64_t>(bo.trials));
+  const std::vector<sim::TrialResult> results =
+      sim::run_batch(model, robot, file.records, targets, bo, [&](uint64_t n) { progress.add(n); });
+  progress.finish();
+
+  throwkit::write_file_atomic(output, [&](const throwkit::ByteSink& sink) {
+    throwkit::TextOut out(sink);
+    throwkit::RowWriter rows(out, sim::result_columns(), format);
+    for (const sim::TrialResult& r : results) rows.row(sim::result_cells(r, file.records[r.index].row));
+    out.flush();
+  });
+  if (!trace.empty())
+    throwkit::write_file_atomic(trace, [&](const throwkit::ByteSink& sink) {
+      throwkit::TextOut out(sink);
+      throwkit::RowWriter rows(out, sim::trace_columns());
+      for (const sim::TrialResult& r : results) sim::trace_rows(r, rows);
+      out.flush();
+    });
+
+  const sim::BatchSummary s = sim::summarize(results, file.records.size());
+  if (!std_opts.quiet) {
+    if (bo.trials > 1)
+      for (std::size_t k = 0; k < s.rate.size(); ++k)
+        std::fprintf(stderr, "throw-sim: throw %zu (row %ld): %.1f %% of %d trials in the box\n", k,
+                     file.records[k].row, 100 * s.rate[k], bo.trials);
+    std::fprintf(stderr,
+                 "throw-sim: %ld of %ld trials in the box (%.1f %%); landing error at the target height: median "
+                 "%.4f m, 95 %% %.4f m, max %.4f m (%ld crossed it)\n",
+                 s.in_box, s.trials, s.trials ? 100.0 * static_cast<double>(s.in_box) / static_cast<double>(s.trials) : 0.0,
+                 s.median_error, s.p95_error, s.max_error, s.crossed);
+  }
+  if (s.in_box > 0) return 0;
+  if (std_opts.quiet) std::fprintf(stderr, "throw-sim: none of %ld trials ended in the box\n", s.trials);
+  return static_cast<int>(throwkit::Exit::no_solution);
+}
+
+// Library quantity -> the flag that sets it.
+const throwkit::cli::FieldFlags kFlags = {
+    {"object_radius", "--radius"},    {"object_mass", "--mass"},          {"box_size", "--box-size"},
+    {"timestep", "--timestep"},       {"friction", "--friction"},         {"solref", "--solref"},
+    {"solimp", "--solimp"},           {"condim", "--condim"},             {"finger_speed", "--finger-speed"},
+    {"ground_z", "--ground-z"},       {"trials", "--trials"},             {"release_jitter", "--release-jitter"},
+    {"speed_noise", "--speed-noise"}, {"release_delay", "--release-delay"}, {"gripper_delay", "--gripper-delay"},
+    {"speed_scale", "--speed-scale"}};
+
+}  // namespace
+
+int main(int argc, char** argv) { return throwkit::cli::run_tool("throw-sim", argc, argv, body, kFlags); }
