@@ -140,3 +140,6 @@ endif()
 # The library's area stack (docs/LIBRARY.md) and that the check can fail.
 add_test(NAME check_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh)
 throwkit_cli_test(cli_hedgehog_query cli_hedgehog_query.sh)
+# throw-sim: MuJoCo set-up checks and throws in the physics engine.
+throwkit_test(test_sim test_sim.cpp)
+throwkit_cli_test(cli_throw_sim cli_throw_sim.sh)

@@ -47,6 +47,8 @@ echo "garbage" >"$tmp/bad.limits"
 HQ=(--hedgehog "$tmp/hh.tkb" --brt "$tmp/brt.tkb" --target 1,0,0)
 TQ=0,0.2,0,-1.8,0,2.0,0.8    # a release state throw-traj plans
 TDQ=0,1.2,0,1.0,0,0.5,0
+"$bin/throw-traj" --q "$TQ" --dq "$TDQ" -q -o "$tmp/traj.tkb" || fail "throw-traj sample"
+TS=(-i "$tmp/traj.tkb" --target 0.75,0,0.05)  # throw-sim: a box that throw lands in
 
 # ---- 2: a wrong value on the command line, the library's quantity named by its flag ----------
 status 2 brt-gen -o "$W/x.tkb" --dt 0;            message brt-gen "--dt: time step dt must be"
@@ -57,6 +59,9 @@ status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --dq 0;  message hedgehog-build
 status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --joint-margin 2; message hedgehog-build "--joint-margin: "
 status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --lp x;  message hedgehog-build "--lp: 'x' is not one of pinv, full"
 status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --threads 0
+status 2 throw-sim "${TS[@]}" -o "$W/x.csv" --timestep 0;  message throw-sim "--timestep: time step must be in (0, 0.01] [s], got 0"
+status 2 throw-sim "${TS[@]}" -o "$W/x.csv" --target 0,0.05,0; message throw-sim "--box-size: "
+status 2 throw-sim "${TS[@]}" -o "$W/x.csv" --condim 2;    message throw-sim "--condim: contact dimensionality must be 1, 3, 4 or 6, got 2"
 status 2 flip-solve --q "$Q" -o "$W/x.csv" --gravity -1;  message flip-solve "--gravity: gravity must be > 0"
 status 2 flip-solve --q "$Q" -o "$W/x.csv" --m1 -1;       message flip-solve "--m1: top mass m1 must be > 0 [kg], got -1"
 status 2 flip-solve --q "$Q" -o "$W/x.csv" --vz-tol 0;    message flip-solve "--vz-tol: "
@@ -107,6 +112,11 @@ status 3 hedgehog-query "${HQ[@]}" --limits "$share/robots/fr3.limits" -o "$W/x.
 status 3 throw-traj -i "$tmp/brt.tkb" -o "$W/x.tkb";      message throw-traj "need a THROWSET or FLIPSET file"
 status 3 throw-traj -i "$tmp/missing.tkb" -o "$W/x.tkb"
 status 3 throw-traj --q "$TQ" --dq "$TDQ" --robot "$tmp/bad.urdf" -o "$W/x.tkb"
+status 3 throw-sim -i "$tmp/brt.tkb" --target 1,0,0 -o "$W/x.csv"; message throw-sim "TRAJECTORY"
+status 3 throw-sim -i "$tmp/traj.tkb" -o "$W/x.csv";      message throw-sim "has no target"
+status 3 throw-sim "${TS[@]}" --robot "$tmp/bad.urdf" -o "$W/x.csv"
+status 3 throw-sim "${TS[@]}" --robot "$share/robots/fr3.urdf" --limits "$share/robots/panda.limits" --tip fr3_hand_tcp --base fr3_link0 -o "$W/x.csv"
+message throw-sim "planned for another robot"
 # brt-gen and bottle-sim read no input file: no status 3 exists for them.
 
 # ---- 1: ran fine, no solution ---------------------------------------------------------------
@@ -118,6 +128,8 @@ status 1 hedgehog-query --hedgehog "$tmp/hh.tkb" --brt "$tmp/brt.tkb" --target 1
 grep -q ',unreachable,' "$tmp/out" || fail "hedgehog-query unreachable: no row on stdout"
 status 1 throw-traj --q 2.85,0.2,0,-1.8,0,2.0,0.8 --dq 2.0,0,0,0,0,0,0 --no-cartesian-limit -o "$W/x.tkb"
 message throw-traj "no feasible stop"
+status 1 throw-sim -i "$tmp/traj.tkb" --target 1.2,0,0.05 -q  # a box far from the throw: rows on stdout, none in it
+grep -q ',0,[0-9.e+-]*,[0-9]*$' "$tmp/out" || fail "throw-sim miss: no row with in_box 0 on stdout"
 # tk-info and tk-dump have no "no solution" outcome.
 
 # ---- 4: a write failure ---------------------------------------------------------------------
@@ -130,6 +142,8 @@ status 4 hedgehog-query "${HQ[@]}" -o "$W/no/dir/x.csv"
 status 4 hedgehog-query "${HQ[@]}" --throwset "$W/no/dir/x.tkb" -o "$W/x.csv"
 status 4 throw-traj --q "$TQ" --dq "$TDQ" -o "$W/no/dir/x.tkb"
 status 4 throw-traj --q "$TQ" --dq "$TDQ" --csv "$W/no/dir/x.csv"
+status 4 throw-sim "${TS[@]}" -o "$W/no/dir/x.csv"
+status 4 throw-sim "${TS[@]}" --trace "$W/no/dir/x.csv" -o "$W/x.csv"
 if [ -w /dev/full ]; then
   "$bin/tk-info" "$tmp/brt.tkb" >/dev/full 2>"$tmp/err"; st=$?
   [ $st -eq 4 ] || fail "tk-info >/dev/full: exit $st, want 4"

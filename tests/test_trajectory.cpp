@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "panda_ready.hpp"
+
 #include "throwkit/core/error.hpp"
 #include "throwkit/io/tkb.hpp"
 #include <Eigen/Geometry>
@@ -39,11 +41,7 @@ const Arm& arm() {
   return a;
 }
 
-Eigen::VectorXd ready() {
-  Eigen::VectorXd q(7);
-  q << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
-  return q;
-}
+Eigen::VectorXd ready() { return panda_ready_pose(); }
 
 struct Release {
   Eigen::VectorXd q, dq;

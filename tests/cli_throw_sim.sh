@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# throw-sim CLI: a planned throw (its target where the planner's point-mass flight lands it, a
+# THROWSET row -> throw-traj -> TRAJECTORY) lands in its box; at 0.9 x the release speed it
+# misses (exit 1); CSV header, JSON Lines, --trace, --trials with jitter (reproducible per seed);
+# bad inputs: another robot's trajectory, a trajectory outside the joint limits, a box on the
+# robot base, bad contact values -- one line and their exit statuses.
+set -u
+BIN=$1
+SHARE=$2
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+run() {
+  local want=$1
+  shift
+  "$BIN/throw-sim" "$@" >"$T/out" 2>"$T/err"
+  local got=$?
+  [ "$got" -eq "$want" ] || fail "throw-sim $* exited $got, want $want ($(head -c 300 "$T/err"))"
+}
+one_line() {  # one_line WHAT EXPECTED_SUBSTRING
+  [ "$(wc -l <"$T/err")" -eq 1 ] || fail "$1: stderr is not one line: $(cat "$T/err")"
+  grep -q '^throw-sim: ' "$T/err" || fail "$1: stderr '$(cat "$T/err")' does not start with 'throw-sim: '"
+  grep -qF -- "$2" "$T/err" || fail "$1: stderr '$(cat "$T/err")' lacks '$2'"
+}
+col() {  # col FILE NAME: the column NAME of the first data row
+  awk -F, -v n="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i; next } NR == 2 { print $c }' "$1"
+}
+export THROWKIT_SHARE=$SHARE
+# a release state whose ball leaves the opening hand at once (test_sim's planned throw), planned
+# with the joint limits only: 2.2 m/s, 0.94 m of flight
+Q="0.1606 0.1445 0 -1.1045 0 2.6144 -0.2835"
+DQ="0.6716 -1.9533 0 1.6669 0 0.6433 0"
+qc=$(echo $Q | tr ' ' ,)
+dqc=$(echo $DQ | tr ' ' ,)
+
+# The planned release state (plan_* columns) from a first run into some box, then the target:
+# where that state's parabola comes down 0.3 m below the release height.
+"$BIN/throw-traj" --q "$qc" --dq "$dqc" --no-cartesian-limit -o "$T/t0.tkb" -q || fail "throw-traj --q"
+"$BIN/throw-sim" -i "$T/t0.tkb" --target 1.5,0,0 -o "$T/p.csv" -q --timestep 0.01
+target=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i; next }
+  NR == 2 { x = $h["plan_x"]; y = $h["plan_y"]; z = $h["plan_z"]; vx = $h["plan_vx"]; vy = $h["plan_vy"]; vz = $h["plan_vz"]
+            g = 9.81; t = (vz + sqrt(vz * vz + 2 * g * 0.3)) / g
+            printf "%.9f %.9f %.9f", x + vx * t, y + vy * t, z - 0.3 }' "$T/p.csv")
+[ -n "$target" ] || fail "no planned release state in $(head -c 300 "$T/p.csv")"
+echo "$Q $DQ $target" | "$BIN/make_throwset" "$T/ts.tkb" || fail "make_throwset"
+"$BIN/throw-traj" -i "$T/ts.tkb" --no-cartesian-limit -o "$T/traj.tkb" -q || fail "throw-traj -i"
+
+# Into its box.
+run 0 -i "$T/traj.tkb" -o "$T/s.csv" --trace "$T/trace.csv"
+want="throw,row,trial,target_x,target_y,target_z,t_command,t_open,t_release_plan,t_release,release_lag,x,y,z,plan_x,plan_y,plan_z,vx,vy,vz,plan_vx,plan_vy,plan_vz,plan_dir_tcp_x,plan_dir_tcp_y,plan_dir_tcp_z,finger_axis_z,speed_ratio,angle_err_deg,wx,wy,wz,plan_wx,plan_wy,plan_wz,cross_x,cross_y,land_error,first_hit,rest_x,rest_y,rest_z,settled,in_box,t_end,steps"
+[ "$(head -1 "$T/s.csv")" = "$want" ] || fail "CSV header: $(head -1 "$T/s.csv")"
+[ "$(col "$T/s.csv" in_box)" = 1 ] || fail "planned throw not in its box: $(cat "$T/s.csv")"
+awk -v e="$(col "$T/s.csv" land_error)" 'BEGIN { exit !(e < 0.01) }' || fail "landing error $(col "$T/s.csv" land_error) m"
+grep -q '1 of 1 trials in the box' "$T/err" || fail "summary: $(cat "$T/err")"
+[ "$(head -1 "$T/trace.csv")" = "throw,trial,t,x,y,z,vx,vy,vz,held,plan_x,plan_y,plan_z" ] || fail "trace header"
+[ "$(wc -l <"$T/trace.csv")" -gt 500 ] || fail "trace has $(wc -l <"$T/trace.csv") lines"
+# JSON Lines
+run 0 -i "$T/traj.tkb" --format jsonl -q
+head -1 "$T/out" | grep -q '^{"throw":0,"row":0,"trial":0,' || fail "jsonl: $(head -c 200 "$T/out")"
+grep -q '"in_box":1' "$T/out" || fail "jsonl in_box: $(head -c 300 "$T/out")"
+
+# 0.9 x the release speed: short of the box, exit 1 (no trial in the box), rows still written.
+run 1 -i "$T/traj.tkb" --speed-scale 0.9 -o "$T/slow.csv" -q
+[ "$(col "$T/slow.csv" in_box)" = 0 ] || fail "0.9 x speed still in the box"
+
+# Trials: reproducible per seed, another seed differs.
+run 0 -i "$T/traj.tkb" --trials 3 --release-jitter 0.005 --seed 3 -o "$T/a.csv"
+grep -q 'throw 0 (row 0): .* of 3 trials in the box' "$T/err" || fail "per-throw rate: $(cat "$T/err")"
+"$BIN/throw-sim" -i "$T/traj.tkb" --trials 3 --release-jitter 0.005 --seed 3 -o "$T/b.csv" -q --threads 2
+cmp -s "$T/a.csv" "$T/b.csv" || fail "same seed, other thread count: different rows"
+"$BIN/throw-sim" -i "$T/traj.tkb" --trials 3 --release-jitter 0.005 --seed 4 -o "$T/c.csv" -q
+cmp -s "$T/a.csv" "$T/c.csv" && fail "another seed: the same rows"
+
+# Bad inputs.
+sed 's/panda_joint1"/panda_joint1" /' "$SHARE/robots/panda.urdf" >"$T/other.urdf"
+run 3 -i "$T/traj.tkb" --robot "$T/other.urdf" --limits "$SHARE/robots/panda.limits"
+one_line "other robot" "$T/traj.tkb: planned for another robot"
+# (a trajectory outside the joint limits of the same URDF: test_sim, the file cannot be forged here)
+run 2 -i "$T/traj.tkb" --target 0.05,0,0
+one_line "box on the base" "--box-size: box of outer size"
+grep -q 'intersects the robot base' "$T/err" || fail "box on base: $(cat "$T/err")"
+run 2 -i "$T/traj.tkb" --ground-z 0.1
+one_line "ground above the base" "--ground-z: ground height must not be above the robot base"
+run 2 -i "$T/traj.tkb" --ground-z -0.1 --target 1,0,0
+one_line "ground above the floor" "--ground-z: box of outer size 0.29 x 0.29 m at target (1, 0, 0) reaches below the ground"
+run 2 -i "$T/traj.tkb" --timestep 0
+one_line "timestep" "--timestep: time step must be in (0, 0.01] [s], got 0"
+run 2 -i "$T/traj.tkb" --solref 0.02
+one_line "solref" "--solref: "
+run 2 -i "$T/traj.tkb" --radius 0.05
+one_line "radius" "--radius: object radius must be < the gripper's opening"
+run 2 -i "$T/traj.tkb" --trials 0
+run 2 -i "$T/traj.tkb" --throw 5
+one_line "throw index" "--throw: throw 5 is past the last throw (1 throws)"
+run 3 -i "$T/t0.tkb"
+one_line "no target" "has no target"
+run 3 -i "$T/ts.tkb"
+run 2
+one_line "no input" "give the trajectory file with -i FILE"
+
+[ "$fails" -eq 0 ] && echo "cli_throw_sim: all checks passed"
+exit $((fails > 0))
