@@ -77,6 +77,8 @@ add_library(throwkit SHARED
   src/sim/sim_batch.cpp
   src/sim/sim_model.cpp
   src/sim/sim_rows.cpp
+  src/sim/simresult_file.cpp
+  src/sim/simresult_schema.cpp
   src/sim/throw_sim.cpp
   src/sim/trajectory_check.cpp
 )

@@ -37,7 +37,7 @@ dqc=$(echo $DQ | tr ' ' ,)
 # The planned release state (plan_* columns) from a first run into some box, then the target:
 # where that state's parabola comes down 0.3 m below the release height.
 "$BIN/throw-traj" --q "$qc" --dq "$dqc" --no-cartesian-limit -o "$T/t0.tkb" -q || fail "throw-traj --q"
-"$BIN/throw-sim" -i "$T/t0.tkb" --target 1.5,0,0 -o "$T/p.csv" -q --timestep 0.01
+"$BIN/throw-sim" -i "$T/t0.tkb" --target 1.5,0,0 -o "$T/p.csv" -q --timestep 0.01 2>/dev/null  # exit 1: a miss
 target=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i; next }
   NR == 2 { x = $h["plan_x"]; y = $h["plan_y"]; z = $h["plan_z"]; vx = $h["plan_vx"]; vy = $h["plan_vy"]; vz = $h["plan_vz"]
             g = 9.81; t = (vz + sqrt(vz * vz + 2 * g * 0.3)) / g
@@ -55,6 +55,15 @@ awk -v e="$(col "$T/s.csv" land_error)" 'BEGIN { exit !(e < 0.01) }' || fail "la
 grep -q '1 of 1 trials in the box' "$T/err" || fail "summary: $(cat "$T/err")"
 [ "$(head -1 "$T/trace.csv")" = "throw,trial,t,x,y,z,vx,vy,vz,held,plan_x,plan_y,plan_z" ] || fail "trace header"
 [ "$(wc -l <"$T/trace.csv")" -gt 500 ] || fail "trace has $(wc -l <"$T/trace.csv") lines"
+# SIMRESULT: the same rows as numbers, with the settings
+run 0 -i "$T/traj.tkb" -o "$T/s.tkb" -q --friction 0.8,0.005,0.0001
+"$BIN/tk-info" "$T/s.tkb" >"$T/info" 2>&1 || fail "tk-info s.tkb: $(cat "$T/info")"
+grep -q SIMRESULT "$T/info" || fail "s.tkb is not a SIMRESULT: $(head -3 "$T/info")"
+for k in robot_sha256 trajectory_sha256 timestep friction solref; do grep -q "$k" "$T/info" || fail "s.tkb: no metadata $k"; done
+grep -q '0.8,0.005,0.0001' "$T/info" || fail "s.tkb: friction not recorded"
+"$BIN/tk-dump" "$T/s.tkb" results --csv >"$T/d.csv" || fail "tk-dump results"
+[ "$(head -1 "$T/d.csv")" = "$want" ] || fail "SIMRESULT columns: $(head -1 "$T/d.csv")"
+[ "$(col "$T/d.csv" first_hit)" = 1 ] || fail "SIMRESULT first_hit code: $(col "$T/d.csv" first_hit)"
 # JSON Lines
 run 0 -i "$T/traj.tkb" --format jsonl -q
 head -1 "$T/out" | grep -q '^{"throw":0,"row":0,"trial":0,' || fail "jsonl: $(head -c 200 "$T/out")"

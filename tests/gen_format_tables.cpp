@@ -15,6 +15,7 @@
 #include "throwkit/flip/flipset_schema.hpp"
 #include "throwkit/hedgehog/hedgehog_schema.hpp"
 #include "throwkit/query/throwset.hpp"
+#include "throwkit/sim/simresult_schema.hpp"
 #include "throwkit/trajectory/trajectory_schema.hpp"
 #include "throwkit/io/provenance.hpp"
 #include "throwkit/io/schema.hpp"
@@ -27,7 +28,8 @@ const std::vector<const tkb::Schema*>& kinds() {
   static const std::vector<const tkb::Schema*> k = {&throwkit::brt::schema(), &throwkit::hedgehog_schema(),
                                                     &throwkit::flipset_schema(),
                                                     &throwkit::query::throwset_schema(),
-                                                    &throwkit::trajectory::trajectory_schema()};
+                                                    &throwkit::trajectory::trajectory_schema(),
+                                                    &throwkit::sim::simresult_schema()};
   return k;
 }
 

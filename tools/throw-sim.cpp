@@ -12,11 +12,14 @@
 #include "throwkit/core/progress.hpp"
 #include "throwkit/io/atomic_file.hpp"
 #include "throwkit/io/row_writer.hpp"
+#include "throwkit/io/sha256.hpp"
 #include "throwkit/robot/robot.hpp"
+#include "throwkit/robot/robot_provenance.hpp"
 #include "throwkit/sim/scene.hpp"
 #include "throwkit/sim/sim_batch.hpp"
 #include "throwkit/sim/sim_model.hpp"
 #include "throwkit/sim/sim_rows.hpp"
+#include "throwkit/sim/simresult_file.hpp"
 #include "throwkit/sim/trajectory_check.hpp"
 #include "throwkit/trajectory/trajectory_file.hpp"
 
@@ -97,7 +100,9 @@ int body(int argc, char** argv) {
   };
   cli::RobotOptions robot_opts;
   cli::ThreadsOption threads_opt;
-  cli::OutputOptions std_opts("result rows (CSV or JSON Lines) [stdout]", "no summary on stderr", "-");
+  cli::OutputOptions std_opts("result rows (CSV or JSON Lines; a name ending in .tkb: a SIMRESULT file)\n"
+                              "                           [stdout]",
+                              "no summary on stderr", "-");
   cli::OptionParser args(
       "throw-sim",
       {{"input", required_argument, 'i'},          {"throw", required_argument, kThrow},
@@ -167,6 +172,7 @@ int body(int argc, char** argv) {
   if (!trace.empty()) cli::refuse_overwriting_input("--trace", trace, input);
   throwkit::require_writable_folder(output);
   if (!trace.empty()) throwkit::require_writable_folder(trace);
+  const bool tkb_out = output.size() > 4 && output.compare(output.size() - 4, 4, ".tkb") == 0;
   bo.threads = threads_opt.threads;
   bo.trace = !trace.empty();
   sim::check_batch_options(bo);
@@ -203,12 +209,26 @@ int body(int argc, char** argv) {
       sim::run_batch(model, robot, file.records, targets, bo, [&](uint64_t n) { progress.add(n); });
   progress.finish();
 
-  throwkit::write_file_atomic(output, [&](const throwkit::ByteSink& sink) {
-    throwkit::TextOut out(sink);
-    throwkit::RowWriter rows(out, sim::result_columns(), format);
-    for (const sim::TrialResult& r : results) rows.row(sim::result_cells(r, file.records[r.index].row));
-    out.flush();
-  });
+  if (tkb_out) {
+    sim::SimresultMeta meta;
+    meta.provenance = throwkit::robot_provenance(robot, setup.limits_path);
+    meta.provenance.tool = "throw-sim";
+    meta.provenance.command = cli::command_line(argc, argv);
+    meta.trajectory = input;
+    meta.trajectory_sha256 = throwkit::sha256_file_hex(input);
+    meta.scene = spec;
+    meta.batch = bo;
+    std::vector<long> rows;
+    for (const sim::TrialResult& r : results) rows.push_back(file.records[r.index].row);
+    sim::make_simresult_writer(results, rows, meta).write(output);
+  } else {
+    throwkit::write_file_atomic(output, [&](const throwkit::ByteSink& sink) {
+      throwkit::TextOut out(sink);
+      throwkit::RowWriter rows(out, sim::result_columns(), format);
+      for (const sim::TrialResult& r : results) rows.row(sim::result_cells(r, file.records[r.index].row));
+      out.flush();
+    });
+  }
   if (!trace.empty())
     throwkit::write_file_atomic(trace, [&](const throwkit::ByteSink& sink) {
       throwkit::TextOut out(sink);

@@ -1,0 +1,50 @@
+#include "throwkit/sim/simresult_schema.hpp"
+
+#include "throwkit/io/provenance.hpp"
+
+namespace throwkit::sim {
+
+namespace {
+
+tkb::Schema make() {
+  using tkb::MetaType;
+  const std::vector<tkb::ArraySpec> arrays = {
+      {"results", tkb::DType::f64, 2, "[N, 46]", {},
+       "throw-sim's CSV columns (docs/sim.md), `first_hit` as a code (0 none, 1 box_floor, 2 box_wall, 3 "
+       "ground), `settled` and `in_box` as 0/1",
+       "", "one row per simulated trial, in (throw, trial) order"},
+  };
+  const std::vector<tkb::KeySpec> keys = {
+      {"trajectory", MetaType::text, "", "the TRAJECTORY file simulated, path as given"},
+      {"trajectory_sha256", MetaType::sha256, "", "SHA-256 of its content"},
+      {"timestep", MetaType::real, "s", "simulation step"},
+      {"box_size", MetaType::list, "m", "inner x, y size and depth of the box"},
+      {"ground_z", MetaType::real, "m", "ground plane height"},
+      {"object_radius", MetaType::real, "m", "ball radius"},
+      {"object_mass", MetaType::real, "kg", "ball mass"},
+      {"friction", MetaType::list, "", "sliding, torsional, rolling friction of every geom"},
+      {"solref", MetaType::list, "", "contact time constant [s] and damping ratio"},
+      {"solimp", MetaType::list, "", "contact impedance d0, dwidth, width [m]"},
+      {"condim", MetaType::integer, "", "contact dimensionality"},
+      {"finger_speed", MetaType::real, "m/s", "opening speed of each finger"},
+      {"gripper_delay", MetaType::real, "s", "open command to the fingers moving"},
+      {"release_delay", MetaType::real, "s", "open command lead before the trajectory's gripper time"},
+      {"speed_scale", MetaType::real, "", "trajectory playback rate"},
+      {"trials", MetaType::integer, "", "trials per throw"},
+      {"release_jitter", MetaType::real, "s", "standard deviation of the open command time"},
+      {"speed_noise", MetaType::real, "", "standard deviation of the relative playback rate"},
+      {"seed", MetaType::integer, "", "random seed of the trials"},
+      {"count", MetaType::integer, "", "rows of `results`"},
+      {"in_box", MetaType::integer, "", "rows with `in_box` = 1"},
+  };
+  return tkb::schema_with_provenance(kKindSimresult, true, arrays, keys);
+}
+
+}  // namespace
+
+const tkb::Schema& simresult_schema() {
+  static const tkb::Schema s = make();
+  return s;
+}
+
+}  // namespace throwkit::sim
