@@ -116,7 +116,11 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
     out.v_release = object_vel();
     out.w_release = object_spin_world(m, d_, qo, vo);
   };
-  long k = 0;
+  // While held, the ball's state is the hand's and nothing else moves freely: without a trace the
+  // run starts one step before the hold ends (the same outcome up to rounding: MuJoCo warm-starts
+  // its solver from the previous step).
+  long k = trace ? 0 : std::max(0L, static_cast<long>(std::floor(out.t_open / dt)) - 1);
+  const long k0 = k;
   for (;; ++k) {
     const double t = static_cast<double>(k) * dt;
     const trajectory::ArmState st = tr.at(rate * t);
@@ -201,7 +205,7 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
       break;
     }
   }
-  out.steps = k + 1;
+  out.steps = k + 1 - k0;
   out.rest = object_pos();
   return out;
 }
