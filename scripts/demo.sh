@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The main job end to end on the shipped defaults (run by `make demo`): the BRT, the fixed-base
 # velocity hedgehog of the shipped Panda, a verified throw into a sample box (hedgehog-query), the
-# trajectory that reaches its release state and stops (throw-traj), and a bottle flip replayed
-# in the two-mass bottle simulator.
+# trajectory that reaches its release state and stops (throw-traj), that throw in MuJoCo
+# (throw-sim), and a bottle flip replayed in the two-mass bottle simulator.
 set -euo pipefail
 BIN=${BIN:-build/bin}
 OUT=${OUT:-demo-out}
@@ -32,6 +32,12 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[i] = $i; next }
 step "throw-traj: from the ready pose to that release state and back to rest, within every limit"
 "$BIN/throw-traj" -i "$OUT/throws.tkb" -o "$OUT/trajectory.tkb" --csv "$OUT/trajectory.csv"
 echo "-- 1 kHz joint-position stream for a controller: $OUT/trajectory.csv ($(($(wc -l <"$OUT/trajectory.csv") - 1)) samples)"
+
+step "throw-sim: that throw in MuJoCo (arm plays the trajectory back, fingers open, ball into a 0.25 m box)"
+"$BIN/throw-sim" -i "$OUT/trajectory.tkb" -o "$OUT/sim.csv" --trace "$OUT/sim_trace.csv" || true
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[i] = $i; next }
+         { for (i = 1; i <= NF; i++) if (h[i] ~ /^(release_lag|speed_ratio|land_error|first_hit|in_box)$/) printf "  %-14s %s\n", h[i], $i }' "$OUT/sim.csv"
+if command -v gnuplot >/dev/null; then scripts/plot_sim.sh "$OUT/sim_trace.csv" "$OUT/sim_flight.png"; fi
 
 step "flip-solve: a bottle flip from one Panda configuration (report ch. 4, Cartesian cap off as in its simulation)"
 q=0,-1.7628,0,-0.6718,0,3.5825,0.785398
