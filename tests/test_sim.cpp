@@ -107,9 +107,10 @@ TEST(Sim, DroppedBallCrossesAtClosedFormTime) {
       t_cross = a.t + (a.pos.z() - target.z()) / (a.pos.z() - b.pos.z()) * (b.t - a.t);
       break;
     }
-  const double want = o.t_open + std::sqrt(2 * drop / 9.81);
-  // semi-implicit Euler at dt = 1 ms falls ahead of the exact parabola by about dt/2 over the drop
-  EXPECT_NEAR(t_cross, want, 1.5e-3);
+  // closed form sqrt(2 h / g); MuJoCo's semi-implicit Euler (velocity first) at dt = 1 ms is ahead
+  // of the exact parabola by dt/2 in time (z_n = z_0 - g dt^2 n (n + 1) / 2)
+  const double want = o.t_open + std::sqrt(2 * drop / 9.81) - spec.timestep / 2;
+  EXPECT_NEAR(t_cross, want, 2e-4);
   // straight down: the opening fingers' last contact pushes it sideways by well under a millimetre
   EXPECT_NEAR(o.land_error, 0, 1e-3);
   EXPECT_TRUE(o.in_box);
