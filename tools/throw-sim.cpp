@@ -185,7 +185,11 @@ int body(int argc, char** argv) {
       throw usage_error("--throw: throw " + std::to_string(only) + " is past the last throw (" +
                         std::to_string(file.records.size()) + " throws)");
     file.records = {file.records[static_cast<std::size_t>(only)]};
+    bo.first_index = static_cast<std::size_t>(only);
   }
+  const auto record_of = [&](const sim::TrialResult& r) -> const tj::TrajectoryRecord& {
+    return file.records[r.index - bo.first_index];
+  };
   sim::check_trajectory_for_robot(file, robot, input, 1e-3);
 
   std::vector<Eigen::Vector3d> targets;
@@ -219,13 +223,13 @@ int body(int argc, char** argv) {
     meta.scene = spec;
     meta.batch = bo;
     std::vector<long> rows;
-    for (const sim::TrialResult& r : results) rows.push_back(file.records[r.index].row);
+    for (const sim::TrialResult& r : results) rows.push_back(record_of(r).row);
     sim::make_simresult_writer(results, rows, meta).write(output);
   } else {
     throwkit::write_file_atomic(output, [&](const throwkit::ByteSink& sink) {
       throwkit::TextOut out(sink);
       throwkit::RowWriter rows(out, sim::result_columns(), format);
-      for (const sim::TrialResult& r : results) rows.row(sim::result_cells(r, file.records[r.index].row));
+      for (const sim::TrialResult& r : results) rows.row(sim::result_cells(r, record_of(r).row));
       out.flush();
     });
   }
@@ -237,11 +241,11 @@ int body(int argc, char** argv) {
       out.flush();
     });
 
-  const sim::BatchSummary s = sim::summarize(results, file.records.size());
+  const sim::BatchSummary s = sim::summarize(results, file.records.size(), bo.first_index);
   if (!std_opts.quiet) {
     if (bo.trials > 1)
       for (std::size_t k = 0; k < s.rate.size(); ++k)
-        std::fprintf(stderr, "throw-sim: throw %zu (row %ld): %.1f %% of %d trials in the box\n", k,
+        std::fprintf(stderr, "throw-sim: throw %zu (row %ld): %.1f %% of %d trials in the box\n", k + bo.first_index,
                      file.records[k].row, 100 * s.rate[k], bo.trials);
     std::fprintf(stderr,
                  "throw-sim: %ld of %ld trials in the box (%.1f %%); landing error at the target height: median "

@@ -71,30 +71,31 @@ std::vector<TrialResult> run_batch(const SimModel& model, const RobotModel& robo
   parallel_for(n, threads, [&](int64_t task, int worker) {
     auto& sim = sims[static_cast<std::size_t>(worker)];
     if (!sim) sim = std::make_unique<ThrowSimulator>(model, robot);
-    const auto index = static_cast<std::size_t>(task / o.trials);
+    const auto k = static_cast<std::size_t>(task / o.trials);
     const int trial = static_cast<int>(task % o.trials);
-    const trajectory::TrajectoryRecord& r = records[index];
+    const trajectory::TrajectoryRecord& r = records[k];
     TrialResult& res = out[static_cast<std::size_t>(task)];
-    res.index = index;
+    res.index = o.first_index + k;
     res.trial = trial;
-    res.target = targets[index];
-    res.settings = trial_settings(o, index, trial);
+    res.target = targets[k];
+    res.settings = trial_settings(o, res.index, trial);
     res.outcome = sim->run(r.tr, r.q_r, r.dq_r, res.target, res.settings, o.trace);
     if (done) done(1);
   });
   return out;
 }
 
-BatchSummary summarize(const std::vector<TrialResult>& results, std::size_t throws) {
+BatchSummary summarize(const std::vector<TrialResult>& results, std::size_t throws, std::size_t first_index) {
   BatchSummary s;
   std::vector<double> errors;
   std::vector<long> per(throws, 0), in(throws, 0);
   for (const TrialResult& r : results) {
+    const std::size_t k = r.index - first_index;
     ++s.trials;
-    ++per[r.index];
+    ++per[k];
     if (r.outcome.in_box) {
       ++s.in_box;
-      ++in[r.index];
+      ++in[k];
     }
     if (r.outcome.crossed) {
       ++s.crossed;

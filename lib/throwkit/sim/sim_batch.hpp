@@ -26,6 +26,8 @@ struct BatchOptions {
   double speed_scale = 1;      //!< every release speed times this [-], > 0
   int threads = 1;
   bool trace = false;          //!< keep every step's ball state
+  std::size_t first_index = 0; //!< index of records[0] in its file (the `throw` column and the
+                               //!< random streams, so that one throw alone gets its own trials)
 };
 
 //! Checks the options (ValueError: trials, release_jitter, speed_noise, release_delay,
@@ -34,7 +36,7 @@ void check_batch_options(const BatchOptions& o);
 
 //! One simulated trial.
 struct TrialResult {
-  std::size_t index = 0;  //!< the throw's index in the input records
+  std::size_t index = 0;  //!< the throw's index in its file (BatchOptions::first_index + record)
   int trial = 0;
   Eigen::Vector3d target;
   TrialSettings settings;
@@ -45,7 +47,7 @@ struct TrialResult {
 TrialSettings trial_settings(const BatchOptions& o, std::size_t index, int trial);
 
 //! Simulates every record (targets[i] is record i's box) `o.trials` times; `done(n)` is called
-//! after each finished task (from any thread). Results in (throw, trial) order.
+//! after each finished task (from any thread). Results in (record, trial) order.
 std::vector<TrialResult> run_batch(const SimModel& model, const RobotModel& robot,
                                    const std::vector<trajectory::TrajectoryRecord>& records,
                                    const std::vector<Eigen::Vector3d>& targets, const BatchOptions& o,
@@ -57,6 +59,7 @@ struct BatchSummary {
   double median_error = 0, p95_error = 0, max_error = 0;  //!< landing error at the target height [m]
   std::vector<double> rate;  //!< per throw: share of its trials in the box
 };
-BatchSummary summarize(const std::vector<TrialResult>& results, std::size_t throws);
+//! `rate[i]` is record i's (index first_index + i).
+BatchSummary summarize(const std::vector<TrialResult>& results, std::size_t throws, std::size_t first_index = 0);
 
 }  // namespace throwkit::sim
