@@ -81,6 +81,15 @@ cmp -s "$T/a.csv" "$T/b.csv" || fail "same seed, other thread count: different r
 "$BIN/throw-sim" -i "$T/traj.tkb" --trials 3 --release-jitter 0.005 --seed 4 -o "$T/c.csv" -q
 cmp -s "$T/a.csv" "$T/c.csv" && fail "another seed: the same rows"
 
+# --throw K alone gives the same rows (index, trials) as throw K within the whole file.
+t2=$(echo "$target" | awk '{ printf "%.9f %.9f %.9f", $1 + 0.05, $2, $3 }')
+printf '%s\n%s\n' "$Q $DQ $target" "$Q $DQ $t2" | "$BIN/make_throwset" "$T/ts2.tkb" || fail "make_throwset 2"
+"$BIN/throw-traj" -i "$T/ts2.tkb" --no-cartesian-limit -o "$T/traj2.tkb" -q || fail "throw-traj -i ts2"
+"$BIN/throw-sim" -i "$T/traj2.tkb" --trials 2 --release-jitter 0.005 -q >"$T/all2.csv" || fail "throw-sim two throws"
+"$BIN/throw-sim" -i "$T/traj2.tkb" --trials 2 --release-jitter 0.005 -q --throw 1 >"$T/one2.csv" || fail "throw-sim --throw 1"
+[ "$(awk -F, '$1 == 1' "$T/all2.csv")" = "$(tail -n +2 "$T/one2.csv")" ] || fail "--throw 1 differs from throw 1 of the file"
+[ "$(tail -n +2 "$T/one2.csv" | wc -l)" -eq 2 ] || fail "--throw 1: $(cat "$T/one2.csv")"
+
 # Bad inputs.
 sed 's/panda_joint1"/panda_joint1" /' "$SHARE/robots/panda.urdf" >"$T/other.urdf"
 run 3 -i "$T/traj.tkb" --robot "$T/other.urdf" --limits "$SHARE/robots/panda.limits"

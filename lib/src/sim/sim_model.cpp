@@ -81,12 +81,17 @@ SimModel::SimModel(const RobotModel& robot, const SceneSpec& spec, const Eigen::
   geom_role_.assign(static_cast<std::size_t>(m_->ngeom), GeomRole::arm);
   geom_role_[static_cast<std::size_t>(id_of(m_, mjOBJ_GEOM, "object"))] = GeomRole::object;
   geom_role_[static_cast<std::size_t>(id_of(m_, mjOBJ_GEOM, "ground"))] = GeomRole::ground;
+  // the box geoms' centres relative to the target (as in scene_mjcf), set the same way for every
+  // target so that a throw's result does not depend on where the model was compiled
+  const double hx = spec.box.size.x() / 2, hy = spec.box.size.y() / 2, h = spec.box.size.z(), w = spec.box.wall;
+  const Eigen::Vector3d offsets[5] = {{0, 0, -h - w / 2}, {hx + w / 2, 0, -h / 2}, {-hx - w / 2, 0, -h / 2},
+                                      {0, hy + w / 2, -h / 2}, {0, -hy - w / 2, -h / 2}};
   for (int k = 0; k < 5; ++k) {
     box_geoms_[k] = id_of(m_, mjOBJ_GEOM, kBoxGeoms[k]);
     geom_role_[static_cast<std::size_t>(box_geoms_[k])] = k == 0 ? GeomRole::box_floor : GeomRole::box_wall;
-    const mjtNum* p = m_->geom_pos + 3 * box_geoms_[k];
-    box_offset_[k] = Eigen::Vector3d(p[0], p[1], p[2]) - target;
+    box_offset_[k] = offsets[k];
   }
+  move_box(target);
 }
 
 SimModel::SimModel(const SimModel& o)
