@@ -4,7 +4,8 @@
 # "throw-sim"): share in the 0.25 m box, landing error, what the misses have in common; a 20 ms
 # gripper delay uncompensated and compensated by --release-delay; the success rate against the
 # release timing error (--release-jitter); CPU time per throw.
-#   scripts/bench_sim.sh [BIN_DIR [OUT_DIR]]     (OUT_DIR keeps the data and every CSV)
+#   scripts/bench_sim.sh [BIN_DIR [OUT_DIR]]     (OUT_DIR keeps the data and every CSV; the
+#   success-rate curve against the release timing error: OUT_DIR/sim_jitter.png)
 set -euo pipefail
 BIN=${1:-build/bin}
 OUT=${2:-$(mktemp -d)}
@@ -19,9 +20,11 @@ PY=/usr/bin/python3
   --targets "$OUT/targets.txt" --throwset "$OUT/best_cap.tkb" -o "$OUT/best_cap.csv" 2>"$OUT/best_cap.query"
 [ -s "$OUT/traj_cap.tkb" ] || "$BIN/throw-traj" -i "$OUT/best_cap.tkb" -o "$OUT/traj_cap.tkb" 2>"$OUT/traj_cap.err" || true
 
-# sim NAME [OPTIONS...]: $OUT/NAME.csv, summary in NAME.err, CPU seconds in NAME.time (one thread)
+# sim NAME [OPTIONS...]: $OUT/NAME.csv, summary in NAME.err, CPU seconds in NAME.time (one
+# thread); kept when it exists
 sim() {
   local name=$1; shift
+  [ -s "$OUT/$name.csv" ] && return 0
   /usr/bin/time -f '%U' -o "$OUT/$name.time" "$BIN/throw-sim" -i "$OUT/traj_cap.tkb" --threads 1 "$@" \
     -o "$OUT/$name.csv" 2>"$OUT/$name.err" || true
 }
@@ -42,6 +45,10 @@ def cpu(name, n): return float(open(f"{out}/{name}.time").read().split()[0]) / n
 nom = rows("nominal")
 n = len(nom)
 print(f"throws simulated: {n}")
+with open(f"{out}/jitter.dat", "w") as f:
+    for s in ["0", "0.002", "0.005", "0.01", "0.02", "0.05"]:
+        r = rows("nominal" if s == "0" else f"jitter{s}")
+        f.write(f"{float(s) * 1e3} {100 * sum(int(x['in_box']) for x in r) / len(r)}\n")
 print("| run | trials | in box | share | land_error p50 [m] | p90 [m] | CPU ms / trial |")
 print("|---|---:|---:|---:|---:|---:|---:|")
 for name in ["nominal", "delay20", "delay20_comp", "dt0.5ms"] + [f"jitter{s}" for s in ["0.002", "0.005", "0.01", "0.02", "0.05"]]:
@@ -65,3 +72,17 @@ print(f"  released within 5 ms of the open command (no finger contact after): {l
 from collections import Counter
 print("  first hit of the misses:", dict(Counter(x["first_hit"] for x in miss)))
 PYEOF
+
+if command -v gnuplot >/dev/null; then
+  gnuplot <<GP
+set terminal pngcairo size 800,500
+set output "$OUT/sim_jitter.png"
+set title "throw-sim: share of the 275 feasible grid throws in the 0.25 m box"
+set xlabel "release timing error, standard deviation of the open command [ms]"
+set ylabel "in the box [%]"
+set yrange [0:100]
+set grid
+plot "$OUT/jitter.dat" using 1:2 with linespoints lw 2 pt 7 title "10 trials per throw (0 ms: nominal, 1 trial)"
+GP
+  echo "bench_sim: $OUT/sim_jitter.png"
+fi
