@@ -111,6 +111,9 @@ throwkit_test(test_trajectory test_trajectory.cpp)
 add_executable(make_throwset make_throwset.cpp)
 target_link_libraries(make_throwset PRIVATE throwkit throwkit_warnings)
 throwkit_cli_test(cli_throw_traj cli_throw_traj.sh)
+# throw-sim: MuJoCo set-up checks and throws in the physics engine.
+throwkit_test(test_sim test_sim.cpp)
+throwkit_cli_test(cli_throw_sim cli_throw_sim.sh)
 
 # Every tool: --help / --version and the one-line usage errors in the shared wording.
 throwkit_cli_test(cli_common cli_common.sh)
@@ -140,6 +143,3 @@ endif()
 # The library's area stack (docs/LIBRARY.md) and that the check can fail.
 add_test(NAME check_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh)
 throwkit_cli_test(cli_hedgehog_query cli_hedgehog_query.sh)
-# throw-sim: MuJoCo set-up checks and throws in the physics engine.
-throwkit_test(test_sim test_sim.cpp)
-throwkit_cli_test(cli_throw_sim cli_throw_sim.sh)
