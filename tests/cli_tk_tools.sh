@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tk-info / tk-dump command lines: header listing, CSV values re-derived from the formulas in
-# make_sample_tkb.cpp (exact %.17g round trip), .npy loaded by NumPy, one-line errors with their
+# make_sample_tkb.cpp (exact round trip of the shortest text), .npy loaded by NumPy, one-line errors with their
 # exit status on missing / garbage / truncated files.  Usage: cli_tk_tools.sh BIN_DIR SHARE_DIR
 set -u
 bin=$1
@@ -19,7 +19,7 @@ fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 "$info" "$tmp/s.tkb" >"$tmp/info" 2>"$tmp/err" || fail "tk-info good file: exit $?"
 [ ! -s "$tmp/err" ] || fail "tk-info good file wrote stderr: $(cat "$tmp/err")"
 for line in "file $tmp/s.tkb" "kind BRT" "version 1.0" "size $(stat -c %s "$tmp/s.tkb")" \
-            "meta tool=make_sample_tkb" "meta rows=5" "meta gravity=9.8100000000000005" \
+            "meta tool=make_sample_tkb" "meta rows=5" "meta gravity=9.81" \
             "meta x-future-key=tolerated by readers" \
             "array table f64 [5, 3] columns a,b,c" "array vec f32 [5]" "array idx i32 [5, 2]" \
             "array wide i64 [3]" "array cube u8 [2, 3, 4]" "array scalar f64 []" \
@@ -92,7 +92,7 @@ check_csv scalar '9.81' 'scalar'
 [ "$(sed -n 2p "$tmp/table.csv")" = "0.14285714285714285,-0.2857142857142857,0.42857142857142855" ] ||
   fail "table row 1 text: $(sed -n 2p "$tmp/table.csv")"
 [ "$(wc -l <"$tmp/cube.csv")" -eq 7 ] || fail "cube.csv: want header + 6 rows of the last axis"
-[ "$(cat "$tmp/scalar.csv")" = "$(printf 'scalar\n9.8100000000000005')" ] || fail "scalar.csv: $(cat "$tmp/scalar.csv")"
+[ "$(cat "$tmp/scalar.csv")" = "$(printf 'scalar\n9.81')" ] || fail "scalar.csv: $(cat "$tmp/scalar.csv")"
 "$dump" "$tmp/s.tkb" empty >"$tmp/empty.csv" || fail "tk-dump empty"
 [ "$(cat "$tmp/empty.csv")" = "x,y,z" ] || fail "empty.csv: $(cat "$tmp/empty.csv")"
 "$dump" - table --csv <"$tmp/s.tkb" | cmp -s - "$tmp/table.csv" || fail "tk-dump from stdin differs"

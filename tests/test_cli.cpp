@@ -126,7 +126,7 @@ TEST(Cli, Sizes) {
   EXPECT_EQ(code_of([] { cli::parse_size("--max-memory", "4X"); }), Exit::usage);
   EXPECT_EQ(cli::human_bytes(1536.0 * 1024 * 1024), "1.5 GiB");
   EXPECT_EQ(cli::human_bytes(100), "100 B");
-  EXPECT_EQ(cli::format_double(0.1), "0.10000000000000001");
+  EXPECT_EQ(cli::format_double(0.1), "0.1");  // the shortest text that reads back exactly
 }
 
 TEST(Cli, ChoiceTables) {

@@ -1,13 +1,18 @@
 // The pieces several areas share, each written once: the strict number parser, the thread
-// pool, ballistic flight time, radial distance, the row writer, the output pair, ValueError.
+// pool, number formatting, ballistic flight time, radial distance, the row writer, the output
+// pair, ValueError.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "throwkit/core/format.hpp"
 #include "throwkit/core/parse_number.hpp"
 #include "throwkit/core/thread_pool.hpp"
 #include "throwkit/core/value_error.hpp"
@@ -63,6 +68,33 @@ TEST(RadialDistance, FromAVerticalAxis) {
   EXPECT_DOUBLE_EQ(radial_distance(Eigen::Vector3d(4, 5, 0), Eigen::Vector3d(1, 1, 7)), 5.0);
 }
 
+// The shortest text that reads back as the same double: never longer than %.17g, and exact.
+TEST(FormatDouble, ShortestExactRoundTrip) {
+  EXPECT_EQ(format_double(0.2), "0.2");
+  EXPECT_EQ(format_double(0.1 + 0.2), "0.30000000000000004");
+  EXPECT_EQ(format_double(1), "1");
+  EXPECT_EQ(format_double(-0.0), "-0");
+  EXPECT_EQ(format_double(1e300), "1e+300");
+  EXPECT_EQ(format_double(5e-324), "5e-324");
+  EXPECT_EQ(format_double(HUGE_VAL), "inf");
+  EXPECT_EQ(format_double(-HUGE_VAL), "-inf");
+  uint64_t x = 0x9E3779B97F4A7C15ull;
+  for (int i = 0; i < 200000; ++i) {
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    double v;
+    std::memcpy(&v, &x, sizeof v);
+    if (!std::isfinite(v)) continue;
+    const std::string s = format_double(v);
+    const double back = std::strtod(s.c_str(), nullptr);
+    ASSERT_EQ(std::memcmp(&back, &v, sizeof v), 0) << s;
+    char longest[64];
+    std::snprintf(longest, sizeof longest, "%.17g", v);
+    ASSERT_LE(s.size(), std::string(longest).size()) << s << " vs " << longest;
+  }
+}
+
 TEST(RowWriter, CsvAndJsonLines) {
   std::string text;
   ByteSink sink = [&](const uint8_t* p, size_t n) { text.append(reinterpret_cast<const char*>(p), n); };
@@ -73,7 +105,7 @@ TEST(RowWriter, CsvAndJsonLines) {
     rows.numbers({1, 2, 3, 4});
     out.flush();
   }
-  EXPECT_EQ(text, "a,b,c,d\n0.10000000000000001,7,x,\n1,2,3,4\n");
+  EXPECT_EQ(text, "a,b,c,d\n0.1,7,x,\n1,2,3,4\n");
   text.clear();
   {
     TextOut out(sink);
@@ -81,7 +113,7 @@ TEST(RowWriter, CsvAndJsonLines) {
     rows.row({0.1, Cell::of_integer(7), Cell::of_text("say \"hi\""), Cell()});
     out.flush();
   }
-  EXPECT_EQ(text, "{\"a\":0.10000000000000001,\"b\":7,\"c\":\"say \\\"hi\\\"\",\"d\":null}\n");
+  EXPECT_EQ(text, "{\"a\":0.1,\"b\":7,\"c\":\"say \\\"hi\\\"\",\"d\":null}\n");
   TextOut out(sink);
   RowWriter rows(out, {"a"});
   EXPECT_THROW(rows.numbers({1, 2}), Error);

@@ -129,7 +129,7 @@ TEST(Tkb, RoundTripsMetadataColumnsAndMatrices) {
   tkb::Writer w(tkb::kKindHedgehog);
   w.set_meta("n", 3);                       // int overload
   w.set_meta("big", 1234567890123L);        // long
-  w.set_meta("pi", M_PI);                   // %.17g
+  w.set_meta("pi", M_PI);                   // shortest exact text
   w.set_meta("text", "a b=c");              // '=' inside a value
   w.set_meta("text", "replaced");           // replaces, keeps position
   w.set_meta("multi", "line1\nline2");      // stored as one line
@@ -144,7 +144,7 @@ TEST(Tkb, RoundTripsMetadataColumnsAndMatrices) {
   EXPECT_EQ(*f.meta("multi"), "line1 line2");
   EXPECT_EQ(f.meta_required("n"), "3");
   EXPECT_EQ(f.meta_required("big"), "1234567890123");
-  EXPECT_EQ(f.meta_double("pi"), M_PI);  // bit-exact through %.17g
+  EXPECT_EQ(f.meta_double("pi"), M_PI);  // bit-exact through the shortest exact text
   EXPECT_FALSE(f.meta("absent"));
   auto view = f.matrix<double>("m");
   EXPECT_EQ(view.rows(), 3);

@@ -1,5 +1,6 @@
 #include "throwkit/core/format.hpp"
 
+#include <charconv>
 #include <cstdio>
 #include <vector>
 
@@ -21,7 +22,13 @@ std::string format_printf(const char* format, ...) {
   return out;
 }
 
-std::string format_double(double v) { return format_printf("%.17g", v); }
+std::string format_double(double v) {
+  // std::to_chars without a format or precision: the shortest text (fixed or scientific,
+  // whichever is shorter) that std::from_chars / strtod read back as exactly v.
+  char buf[64];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 std::string human_bytes(double bytes) {
   const double kib = 1024.0, mib = kib * 1024, gib = mib * 1024;

@@ -1,5 +1,7 @@
 #include "throwkit/core/grid_axis.hpp"
 
+#include "throwkit/core/format.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -26,16 +28,10 @@ std::vector<double> Range::values() const {
   return v;
 }
 
-std::string Range::to_string() const {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.17g:%.17g:%.17g", start, step, stop);
-  return buf;
-}
+std::string Range::to_string() const { return format_double(start) + ":" + format_double(step) + ":" + format_double(stop); }
 
 std::string GridAxis::to_string() const {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "%.17g:%.17g:%.17g", start, step, value(count - 1));
-  return buf;
+  return format_double(start) + ":" + format_double(step) + ":" + format_double(value(count - 1));
 }
 
 std::pair<int64_t, int64_t> bin_axis(const GridAxis& axis, double x, Binning bin, double tol) {

@@ -115,7 +115,7 @@ const char* meta_type_description(MetaType t) {
   switch (t) {
     case MetaType::text: return "any one-line text";
     case MetaType::integer: return "decimal integer, e.g. `-3`";
-    case MetaType::real: return "number written with `%.17g` (reads back exactly); `inf` and `-inf` allowed, `nan` not";
+    case MetaType::real: return "number in its shortest exact text (reads back bit for bit); `inf` and `-inf` allowed, `nan` not";
     case MetaType::boolean: return "`true` or `false` (the only boolean spelling in every kind)";
     case MetaType::range: return "grid `START:STEP:STOP` of numbers, STOP included";
     case MetaType::interval: return "closed interval `MIN:MAX` of numbers";

@@ -2,6 +2,8 @@
 // the order of fields here must match it exactly.
 #include "throwkit/io/tkb.hpp"
 
+#include "throwkit/core/format.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -183,11 +185,7 @@ void Writer::set_meta(const std::string& key, const std::string& value) {
   meta_.emplace_back(key, v);
 }
 
-void Writer::set_meta(const std::string& key, double value) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", value);
-  set_meta(key, std::string(buf));
-}
+void Writer::set_meta(const std::string& key, double value) { set_meta(key, format_double(value)); }
 
 void Writer::set_meta(const std::string& key, long value) { set_meta(key, std::to_string(value)); }
 

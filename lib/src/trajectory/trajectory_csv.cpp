@@ -33,8 +33,7 @@ void write_trajectory_csv(const std::string& path, const std::vector<TrajectoryR
         line += buf;
         for (const Eigen::VectorXd* v : {&s.q, &s.dq, &s.ddq})
           for (int i = 0; i < n; ++i) {
-            std::snprintf(buf, sizeof buf, ",%.17g", (*v)[i]);
-            line += buf;
+            line += "," + format_double((*v)[i]);
           }
         const bool open = t >= tr.t_gripper - 1e-12;
         const char* phase = k == k_rel && std::abs(t - tr.t_release) < 1e-12 ? "release"

@@ -26,7 +26,7 @@ const std::vector<std::string>& column_names();
 struct Interval {
   double min = 0, max = 0;
   bool contains(double v) const { return v >= min && v <= max; }
-  std::string to_string() const;  //!< "MIN:MAX" with %.17g
+  std::string to_string() const;  //!< "MIN:MAX" with format_double (shortest exact)
 };
 
 //! Everything that defines a BRT. Defaults are brt-gen's defaults.

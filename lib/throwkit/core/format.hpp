@@ -6,7 +6,8 @@
 
 namespace throwkit {
 
-//! %.17g: text that reads back as the same double, used for CSV and metadata.
+//! The shortest text that reads back as the same double, bit for bit (std::to_chars): 0.2 is
+//! "0.2", not %.17g's "0.20000000000000001". Used for CSV, JSON Lines, metadata and messages.
 std::string format_double(double v);
 //! "1.5 GiB", "12.0 MiB", "512 B": a byte count for messages.
 //! Never cut: a huge count prints in full ("1.2e+300 GiB" style past 1e15 GiB).

@@ -19,7 +19,7 @@ struct Range {
   double points() const;
   //! The points start + i*step, i < count() (computed by multiplication, not accumulation).
   std::vector<double> values() const;
-  //! "START:STEP:STOP" with %.17g, for metadata.
+  //! "START:STEP:STOP" with format_double (shortest exact), for metadata.
   std::string to_string() const;
 };
 
@@ -28,7 +28,7 @@ struct GridAxis {
   double start = 0, step = 0;
   int64_t count = 1;
   double value(int64_t i) const { return start + static_cast<double>(i) * step; }
-  std::string to_string() const;  //!< "START:STEP:STOP" with %.17g
+  std::string to_string() const;  //!< "START:STEP:STOP" with format_double
 };
 
 //! nearest: the closest cell (values more than half a step outside the axis are dropped);

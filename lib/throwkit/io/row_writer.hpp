@@ -1,6 +1,6 @@
 // Rows of named columns as text, for every tool that prints rows: a CSV header line and one
 // comma-separated line per row, or JSON Lines (one object per row, keys in column order).
-// Numbers are format_double (%.17g: they read back bit for bit); JSON writes inf and nan as null.
+// Numbers are format_double (shortest exact text: they read back bit for bit); JSON writes inf and nan as null.
 #pragma once
 
 #include <string>

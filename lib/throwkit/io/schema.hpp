@@ -20,7 +20,7 @@ enum class Presence { required, optional };
 enum class MetaType {
   text,      //!< any one-line text
   integer,   //!< decimal integer, e.g. `-3`
-  real,      //!< number as `%.17g` writes it; `inf`/`-inf` allowed, `nan` not
+  real,      //!< number as format_double writes it; `inf`/`-inf` allowed, `nan` not
   boolean,   //!< `true` or `false` (the one spelling of every kind)
   range,     //!< grid `START:STEP:STOP` of numbers, inclusive
   interval,  //!< `MIN:MAX` of numbers
@@ -111,7 +111,7 @@ class SchemaWriter {
 
   void set_meta(const std::string& key, const std::string& value);
   void set_meta(const std::string& key, const char* value) { set_meta(key, std::string(value)); }
-  void set_meta(const std::string& key, double value);  //!< %.17g
+  void set_meta(const std::string& key, double value);  //!< format_double
   void set_meta(const std::string& key, long value);
   void set_meta(const std::string& key, bool value) { set_meta(key, std::string(format_bool(value))); }
   template <class I, std::enable_if_t<std::is_integral_v<I> && !std::is_same_v<I, bool> &&

@@ -56,7 +56,7 @@ class Writer {
   //! Adds or replaces a metadata entry. Keys: [A-Za-z0-9_.-]+ (else internal_error); values are
   //! one line: any '\n' or '\r' in a value is stored as a space.
   void set_meta(const std::string& key, const std::string& value);
-  void set_meta(const std::string& key, double value);  //!< formatted with %.17g
+  void set_meta(const std::string& key, double value);  //!< format_double (shortest exact)
   void set_meta(const std::string& key, long value);
   //! Any other integer type (int, size_t, ...), so set_meta("n", 3) is not ambiguous.
   template <class I, std::enable_if_t<std::is_integral_v<I> && !std::is_same_v<I, bool> &&

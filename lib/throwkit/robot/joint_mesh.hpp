@@ -51,7 +51,7 @@ struct JointMesh {
   void config(int64_t index, double* q) const;
   //! Value k of meshed joint j [rad] (multiplication, not accumulation).
   double value(int j, int64_t k) const { return start[j] + static_cast<double>(k) * step[j]; }
-  //! "joint2=-1.7628:0.3:12 ..." with %.17g, for metadata.
+  //! "joint2=-1.7628:0.3:12 ..." with format_double (shortest exact), for metadata.
   std::string describe(const std::vector<std::string>& names) const;
 };
 
