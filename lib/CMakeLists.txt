@@ -12,8 +12,11 @@ add_library(throwkit SHARED
   src/core/progress.cpp
   src/core/thread_pool.cpp
   # io
+  src/io/array_rows.cpp
   src/io/atomic_file.cpp
   src/io/crc32c.cpp
+  src/io/header_json.cpp
+  src/io/json_text.cpp
   src/io/npy.cpp
   src/io/provenance.cpp
   src/io/schema.cpp

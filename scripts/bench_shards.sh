@@ -53,7 +53,7 @@ case ${1:-} in
   coverage)
     shift
     for f in "$@"; do
-      "$BIN/tk-dump" "$f" vmax --csv | awk -F, -v f="$f" '
+      "$BIN/tk-dump" "$f" vmax --wide | awk -F, -v f="$f" '
         NR > 1 { for (i = 1; i <= NF; i++) { n++; s += $i; if ($i > 0) { c++; sc += $i } if ($i > m) m = $i } }
         END { printf "%s: %d of %d cells filled (%.2f %%), mean vmax %.4f m/s over all, %.4f over filled, max %.4f\n",
                      f, c, n, 100 * c / n, s / n, sc / c, m }'

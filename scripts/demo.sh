@@ -19,8 +19,9 @@ echo "-- first BRT states"
 step "hedgehog-build: fixed-base hedgehog of the Panda on the report's grid (Table 2.1, dq = 0.3)"
 "$BIN/hedgehog-build" $(grep -v '^#' share/grids/hedgehog-fixed.grid) -o "$OUT/hedgehog.tkb"
 "$BIN/tk-info" "$OUT/hedgehog.tkb" | grep -E '^(kind|  (vmax|configs|config|dq_max))|lp|cartesian' || true
-echo "-- fastest release speed per cell (m/s), highest first:"
-"$BIN/tk-dump" "$OUT/hedgehog.tkb" vmax --csv | tail -n +2 | tr ',' '\n' | sort -g -r | sed -n 1,3p
+echo "-- fastest release speed per cell (d, z [m], phi, gamma [rad], vmax [m/s]), highest first:"
+"$BIN/tk-dump" "$OUT/hedgehog.tkb" vmax | sed -n 1p
+"$BIN/tk-dump" "$OUT/hedgehog.tkb" vmax | tail -n +2 | sort -t, -k5,5 -g -r | sed -n 1,3p
 
 step "hedgehog-query: a verified throw into a box at (1.0, 0.4, 0.0) m (report ch. 2-3)"
 "$BIN/hedgehog-query" --hedgehog "$OUT/hedgehog.tkb" --brt "$OUT/brt.tkb" --target 1.0,0.4,0.0 --stoppable \

@@ -57,7 +57,7 @@ elif [ ${#dims[@]} -eq $((nk + 1)) ]; then keep=${dims[$nk]}
 else die 3 "$file: vmax has shape [$vshape], expected $nk key axes for kind=$kind"; fi
 
 dump() {  # dump ARRAY -> $tmp/ARRAY (values, header dropped, one row per line)
-  "$BIN/tk-dump" "$file" "$1" --csv >"$tmp/$1.csv" 2>"$tmp/err" ||
+  "$BIN/tk-dump" "$file" "$1" --csv --wide >"$tmp/$1.csv" 2>"$tmp/err" ||
     die 3 "$(head -1 "$tmp/err" | sed 's/^tk-dump: //')"
   tail -n +2 "$tmp/$1.csv" >"$tmp/$1"
 }

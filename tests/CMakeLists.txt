@@ -24,6 +24,7 @@ throwkit_test(test_tkb_write test_tkb_write.cpp)
 throwkit_test(test_checksums test_checksums.cpp)
 throwkit_test(test_atomic_file test_atomic_file.cpp)
 throwkit_test(test_shared_pieces test_shared_pieces.cpp)
+throwkit_test(test_array_rows test_array_rows.cpp)
 # Test-only writer of sample .tkb files for the CLI and fuzz tests (output in bin/).
 add_executable(make_sample_tkb make_sample_tkb.cpp)
 target_link_libraries(make_sample_tkb PRIVATE throwkit throwkit_warnings)

@@ -25,7 +25,7 @@ grep -q '^meta mesh_joints=fr3_joint2,fr3_joint3,fr3_joint4,fr3_joint5,fr3_joint
   NR > 1 { n++; for (i = 1; i <= 7; i++) if ($i < lo[i] - 1e-12 || $i > hi[i] + 1e-12) { bad++; break } }
   END { if (n < 10 || bad) { printf "configs %d, outside the FR3 limits %d\n", n, bad; exit 1 } }' ||
   fail "FR3 hedgehog configurations"
-max() { "$bin/tk-dump" "$1" vmax | awk -F, 'NR > 1 { for (i = 1; i <= NF; i++) if ($i > m) m = $i } END { print m + 0 }'; }
+max() { "$bin/tk-dump" "$1" vmax --wide | awk -F, 'NR > 1 { for (i = 1; i <= NF; i++) if ($i > m) m = $i } END { print m + 0 }'; }
 fr3_max=$(max "$tmp/fr3.tkb")
 panda_max=$(max "$tmp/panda.tkb")
 awk -v f="$fr3_max" -v p="$panda_max" 'BEGIN { exit !(f <= 3.0 && f > 1.7 && p <= 1.7) }' ||

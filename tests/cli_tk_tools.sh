@@ -156,12 +156,112 @@ dump_error 3 "$tmp/garbage.bad.tkb: not a throwkit file" "$tmp/garbage.bad.tkb" 
 dump_error 3 "-: empty file" - table -o out.csv </dev/null
 dump_error 2 "need FILE and ARRAY" "$tmp/s.tkb"
 dump_error 2 "--npy needs -o" "$tmp/s.tkb" table --npy
-dump_error 2 "--csv and --npy" "$tmp/s.tkb" table --npy --csv -o x
+dump_error 2 "--csv, --npy and --format exclude" "$tmp/s.tkb" table --npy --csv -o x
 dump_error 2 "unknown option" "$tmp/s.tkb" table --bogus
 dump_error 2 "unexpected\\|need FILE and ARRAY" "$tmp/s.tkb" table extra -o out.csv
 dump_error 4 "$tmp/e/no/dir/t.csv: cannot create" "$tmp/s.tkb" table -o "$tmp/e/no/dir/t.csv"
 "$dump" --help | grep -q '^Usage: tk-dump' || fail "tk-dump --help"
 "$dump" --version | grep -q '^tk-dump (throwkit ' || fail "tk-dump --version"
+
+# ---- tk-info --get KEY / --json ---------------------------------------------------------------
+[ "$("$info" --get gravity "$tmp/s.tkb")" = 9.81 ] || fail "tk-info --get gravity: '$("$info" --get gravity "$tmp/s.tkb")'"
+[ "$("$info" --get x-future-key "$tmp/s.tkb")" = "tolerated by readers" ] || fail "tk-info --get with spaces"
+"$info" --get no_such_key "$tmp/s.tkb" >"$tmp/out" 2>"$tmp/err"; st=$?
+[ $st -eq 1 ] || fail "tk-info --get missing key: exit $st, want 1"
+[ ! -s "$tmp/out" ] && [ ! -s "$tmp/err" ] || fail "tk-info --get missing key printed '$(cat "$tmp/out" "$tmp/err")'"
+"$info" --get gravity "$tmp/missing.tkb" >/dev/null 2>"$tmp/err"; st=$?
+[ $st -eq 3 ] || fail "tk-info --get on a missing file: exit $st, want 3"
+"$info" --get gravity "$tmp/s.tkb" "$tmp/h.tkb" >/dev/null 2>"$tmp/err"; st=$?
+[ $st -eq 2 ] && grep -qx "tk-info: --get reads one FILE, got 2" "$tmp/err" || fail "tk-info --get two files: $st $(cat "$tmp/err")"
+"$info" --get gravity --json "$tmp/s.tkb" >/dev/null 2>"$tmp/err"; st=$?
+[ $st -eq 2 ] || fail "tk-info --get with --json: exit $st, want 2"
+"$info" --json "$tmp/s.tkb" "$tmp/h.tkb" >"$tmp/info.jsonl" 2>"$tmp/err" || fail "tk-info --json: exit $?"
+[ "$(wc -l <"$tmp/info.jsonl")" -eq 2 ] || fail "tk-info --json: want one line per file"
+head -n1 "$tmp/info.jsonl" | "$py" -m json.tool >/dev/null || fail "tk-info --json: not JSON (json.tool)"
+# Every item of the text listing is in the JSON, and the JSON's checksum and size are the file's.
+"$py" - "$tmp/info.jsonl" "$tmp/s.tkb" "$(stat -c %s "$tmp/s.tkb")" "$("$info" "$tmp/s.tkb" | sed -n 's/^checksum crc32c \(0x[0-9a-f]*\) ok$/\1/p')" <<'EOF2' || fail "tk-info --json content"
+import json, sys
+path, file, size, crc = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
+docs = [json.loads(line) for line in open(path)]
+d = docs[0]
+assert list(d) == ["file", "kind", "version", "size", "checksum", "metadata", "arrays"], list(d)
+assert d["file"] == file and d["kind"] == "BRT" and d["version"] == "1.0" and d["size"] == size, d
+assert d["checksum"] == {"algorithm": "crc32c", "value": crc, "ok": True}, d["checksum"]
+assert d["metadata"]["gravity"] == "9.81" and d["metadata"]["rows"] == "5", d["metadata"]
+assert d["metadata"]["x-future-key"] == "tolerated by readers"
+arrays = {a["name"]: a for a in d["arrays"]}
+assert arrays["table"] == {"name": "table", "dtype": "f64", "shape": [5, 3], "columns": ["a", "b", "c"]}, arrays["table"]
+assert arrays["cube"] == {"name": "cube", "dtype": "u8", "shape": [2, 3, 4], "columns": []}, arrays["cube"]
+assert arrays["scalar"]["shape"] == [] and len(arrays) == 7
+assert docs[1]["kind"] == "HEDGEHOG"
+EOF2
+"$info" --json "$tmp/s.tkb" "$tmp/garbage.bad.tkb" >"$tmp/out" 2>"$tmp/err"; st=$?
+[ $st -eq 3 ] && [ "$(wc -l <"$tmp/out")" -eq 1 ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] ||
+  fail "tk-info --json with a bad file: exit $st, $(wc -l <"$tmp/out") JSON lines"
+
+# ---- tk-dump --format jsonl, aliases ------------------------------------------------------------
+"$dump" "$tmp/s.tkb" table --format jsonl >"$tmp/table.jsonl" || fail "tk-dump --format jsonl: exit $?"
+"$py" - "$tmp/table.jsonl" "$tmp/table.csv" <<'EOF2' || fail "tk-dump jsonl differs from the CSV"
+import json, sys
+rows = [json.loads(l) for l in open(sys.argv[1])]
+lines = open(sys.argv[2]).read().split("\n")[:-1]
+head = lines[0].split(",")
+csv = [dict(zip(head, map(float, l.split(",")))) for l in lines[1:]]
+assert rows == csv and list(rows[0]) == head, (rows, csv)
+EOF2
+"$dump" "$tmp/s.tkb" table --format csv | cmp -s - "$tmp/table.csv" || fail "tk-dump --format csv differs from the default"
+"$dump" "$tmp/s.tkb" table --csv --wide | cmp -s - "$tmp/table.csv" || fail "tk-dump --csv --wide of a table differs"
+"$dump" "$tmp/s.tkb" idx --format jsonl | head -n1 | grep -qx '{"c0":-100,"c1":-93}' || fail "tk-dump jsonl integers"
+"$dump" "$tmp/s.tkb" idx --format npy -o "$tmp/o/f.npy" && cmp -s "$tmp/o/f.npy" "$tmp/o/stdout.npy" ||
+  fail "tk-dump --format npy differs from --npy"
+dump_error 2 "--format: 'xml' is not one of csv, jsonl, npy" "$tmp/s.tkb" table --format xml
+dump_error 2 "--long and --wide exclude each other" "$tmp/s.tkb" table --long --wide
+
+# ---- tk-dump key columns of a hedgehog's gridded arrays ---------------------------------------
+HB=(--dq 0.6 --d 0.2:0.2:0.8 --z 0.2:0.3:0.8 --phi -60:60:60deg --gamma 20:25:70deg -q)
+"$bin/hedgehog-build" "${HB[@]}" -o "$tmp/hh.tkb" || fail "hedgehog-build sample"
+"$bin/hedgehog-build" "${HB[@]}" --keep 2 -o "$tmp/hh2.tkb" || fail "hedgehog-build --keep 2 sample"
+for a in d z phi gamma; do "$dump" "$tmp/hh.tkb" "$a" >"$tmp/$a.axis" || fail "tk-dump axis $a"; done
+"$dump" "$tmp/hh.tkb" vmax >"$tmp/vmax.long" || fail "tk-dump vmax"
+"$dump" "$tmp/hh.tkb" vmax --wide >"$tmp/vmax.wide" || fail "tk-dump vmax --wide"
+"$dump" "$tmp/hh.tkb" dq_max >"$tmp/dq.long" || fail "tk-dump dq_max"
+"$dump" "$tmp/hh2.tkb" config --format jsonl >"$tmp/config2.jsonl" || fail "tk-dump config (keep 2) jsonl"
+"$dump" "$tmp/hh.tkb" vmax --npy -o "$tmp/o/vmax.npy" || fail "tk-dump vmax --npy"
+"$dump" "$tmp/hh.tkb" vmax --npy --wide -o "$tmp/o/vmax_wide.npy" || fail "tk-dump vmax --npy --wide"
+"$py" - "$tmp" "$("$info" --get joints "$tmp/hh.tkb")" <<'EOF2' || fail "tk-dump hedgehog key columns"
+import csv, itertools, json, sys
+import numpy as np
+t, joints = sys.argv[1], sys.argv[2].split(",")
+def table(p):
+    with open(p) as f:
+        r = list(csv.reader(f))
+    return r[0], r[1:]
+axes = {a: [float(r[0]) for r in table(f"{t}/{a}.axis")[1]] for a in ("d", "z", "phi", "gamma")}
+cells = list(itertools.product(axes["d"], axes["z"], axes["phi"], axes["gamma"]))
+head, rows = table(f"{t}/vmax.long")
+assert head == ["d", "z", "phi", "gamma", "vmax"], head
+assert len(rows) == len(cells), (len(rows), len(cells))
+# The key columns are the stored grid axes, bit for bit, in C order (gamma fastest) ...
+assert [tuple(map(float, r[:4])) for r in rows] == cells
+# ... and the values are the wide dump's, in the same order.
+whead, wrows = table(f"{t}/vmax.wide")
+assert whead == [f"c{j}" for j in range(len(axes["gamma"]))], whead
+assert [float(r[4]) for r in rows] == [float(v) for r in wrows for v in r]
+assert any(float(r[4]) > 0 for r in rows), "no filled cell"
+dhead, drows = table(f"{t}/dq.long")
+assert dhead == ["d", "z", "phi", "gamma"] + joints and len(drows) == len(cells), dhead
+# keep = 2: a counter column k after the grid keys.
+c2 = [json.loads(l) for l in open(f"{t}/config2.jsonl")]
+assert list(c2[0]) == ["d", "z", "phi", "gamma", "k", "config"], list(c2[0])
+assert len(c2) == 2 * len(cells) and [r["k"] for r in c2[:4]] == [0, 1, 0, 1]
+assert all(isinstance(r["config"], int) for r in c2)
+# .npy: a structured array with the same named columns; --wide the stored 4-D array.
+v = np.load(f"{t}/o/vmax.npy", allow_pickle=False)
+assert v.dtype.names == ("d", "z", "phi", "gamma", "vmax") and v.shape == (len(cells),), v.dtype
+assert list(v["vmax"]) == [float(r[4]) for r in rows] and list(v["phi"]) == [c[2] for c in cells]
+w = np.load(f"{t}/o/vmax_wide.npy", allow_pickle=False)
+assert w.shape == tuple(len(axes[a]) for a in ("d", "z", "phi", "gamma")) and list(w.ravel()) == list(v["vmax"])
+EOF2
 
 [ $fails -eq 0 ] && echo "cli_tk_tools: all checks passed"
 exit $((fails > 0))

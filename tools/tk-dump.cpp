@@ -1,15 +1,17 @@
-// tk-dump: export one array of a .tkb file as CSV (default) or as a NumPy .npy file.
+// tk-dump: export one array of a .tkb file as CSV (default), JSON Lines or a NumPy .npy file;
+// a gridded array (a hedgehog's vmax, config, dq_max) one row per cell with its key columns.
 #include <getopt.h>
 
-#include <cinttypes>
 #include <cstdio>
-#include <cstring>
 #include <string>
 
-#include "throwkit/io/atomic_file.hpp"
 #include "cli/cli.hpp"
+#include "cli/file_kinds.hpp"
 #include "throwkit/core/error.hpp"
+#include "throwkit/io/array_rows.hpp"
+#include "throwkit/io/atomic_file.hpp"
 #include "throwkit/io/npy.hpp"
+#include "throwkit/io/row_writer.hpp"
 #include "throwkit/io/tkb.hpp"
 
 namespace {
@@ -18,6 +20,9 @@ using throwkit::usage_error;
 namespace cli = throwkit::cli;
 namespace tkb = throwkit::tkb;
 
+enum class DumpFormat { csv, jsonl, npy };
+const cli::Choices<DumpFormat> kFormats({{"csv", DumpFormat::csv}, {"jsonl", DumpFormat::jsonl}, {"npy", DumpFormat::npy}});
+
 void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
   std::fputs(
       "Usage: tk-dump [options] FILE ARRAY\n"
@@ -25,11 +30,19 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "CSV: a header line, then one row per line: a 2-D array row by row; a 1-D array one value\n"
       "per line (one row if it has column names); a scalar one line; higher ranks flattened to\n"
       "rows of the last axis. The header is the stored column names, else ARRAY (1-D, scalar)\n"
-      "or c0,c1,... Floats are printed with %.17g, so they read back bit for bit.\n"
+      "or c0,c1,... A gridded array (a hedgehog's vmax, config, dq_max) is written, by default,\n"
+      "one row per grid cell with its key columns first: d,z,phi,gamma[,k],vmax (d only for a\n"
+      "fixed-base hedgehog, k when it keeps K > 1 configurations per cell), the key values read\n"
+      "from the file's axis arrays. Numbers are the shortest text that reads back bit for bit.\n"
+      "JSON Lines: one object per row, keys as the CSV header; inf and nan are null.\n"
       "\n"
-      "      --csv           write CSV [default]\n"
-      "      --npy           write a NumPy .npy file (format 1.0, little-endian, C order);\n"
-      "                      needs -o\n",
+      "      --format F      csv, jsonl or npy [csv]; npy writes a NumPy .npy file (format 1.0,\n"
+      "                      little-endian, C order; needs -o): a gridded array in --long as a\n"
+      "                      structured array with the key and value columns as named fields\n"
+      "      --csv           alias of --format csv\n"
+      "      --npy           alias of --format npy\n"
+      "      --long          gridded arrays one row per cell with key columns [default]\n"
+      "      --wide          the array as it is stored (rows of its last axis, no key columns)\n",
       out);
   std_opts.help(out);
   std::fputs(
@@ -39,82 +52,40 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "\n"
       "Examples:\n"
       "  tk-dump brt.tkb states | head\n"
-      "  tk-dump brt.tkb states --npy -o states.npy\n",
+      "  tk-dump brt.tkb states --npy -o states.npy\n"
+      "  tk-dump hedgehog.tkb vmax --format jsonl -o vmax.jsonl\n",
       out);
 }
 
-// Formats element i of a payload of the given dtype; returns the length written to buf.
-int format_value(char* buf, size_t size, tkb::DType t, const uint8_t* p, int64_t i) {
-  switch (t) {
-    case tkb::DType::f64: {
-      double v;
-      std::memcpy(&v, p + 8 * i, 8);
-      return std::snprintf(buf, size, "%.17g", v);
-    }
-    case tkb::DType::f32: {
-      float v;
-      std::memcpy(&v, p + 4 * i, 4);
-      return std::snprintf(buf, size, "%.17g", static_cast<double>(v));
-    }
-    case tkb::DType::i32: {
-      int32_t v;
-      std::memcpy(&v, p + 4 * i, 4);
-      return std::snprintf(buf, size, "%" PRId32, v);
-    }
-    case tkb::DType::i64: {
-      int64_t v;
-      std::memcpy(&v, p + 8 * i, 8);
-      return std::snprintf(buf, size, "%" PRId64, v);
-    }
-    case tkb::DType::u8: return std::snprintf(buf, size, "%u", static_cast<unsigned>(p[i]));
-  }
-  return 0;
-}
-
-void write_csv(const tkb::File& f, const tkb::ArrayInfo& a, const throwkit::ByteSink& sink) {
-  throwkit::TextOut out(sink);
-  const int64_t n = a.elements();
-  int64_t row_len = 1;  // values per line
-  std::string header;
-  if (!a.columns.empty()) {
-    row_len = static_cast<int64_t>(a.columns.size());
-    for (const auto& c : a.columns) header += (header.empty() ? "" : ",") + c;
-  } else if (a.shape.size() <= 1) {
-    header = a.name;
-  } else {
-    row_len = a.shape.back();
-    for (int64_t j = 0; j < row_len; ++j) header += (j ? ",c" : "c") + std::to_string(j);
-  }
-  out.text(header + "\n");
-  const uint8_t* p = f.payload(a);
-  char buf[64];
-  if (row_len > 0) {
-    for (int64_t i = 0; i < n; ++i) {
-      int len = format_value(buf, sizeof buf - 1, a.dtype, p, i);
-      buf[len] = (i + 1) % row_len == 0 ? '\n' : ',';
-      out.text(buf, static_cast<size_t>(len) + 1);
-    }
-  }
-  out.flush();
-}
-
 int body(int argc, char** argv) {
-  enum { kCsv = 1000, kNpy };
-  cli::OutputOptions std_opts("output file, written atomically; '-' = stdout [- for CSV]", nullptr);
-  cli::OptionParser args("tk-dump", {{"csv", no_argument, kCsv}, {"npy", no_argument, kNpy}}, {&std_opts},
-                         [&](std::FILE* out) { usage(out, std_opts); });
-  bool npy = false, csv = false;
+  enum { kCsv = 1000, kNpy, kFormat, kLong, kWide };
+  cli::OutputOptions std_opts("output file, written atomically; '-' = stdout [- for CSV, JSON Lines]", nullptr);
+  cli::OptionParser args("tk-dump",
+                         {{"csv", no_argument, kCsv},
+                          {"npy", no_argument, kNpy},
+                          {"format", required_argument, kFormat},
+                          {"long", no_argument, kLong},
+                          {"wide", no_argument, kWide}},
+                         {&std_opts}, [&](std::FILE* out) { usage(out, std_opts); });
+  DumpFormat format = DumpFormat::csv;
+  int formats_given = 0, layouts_given = 0;
+  tkb::ArrayLayout layout = tkb::ArrayLayout::long_rows;
   int c;
   while ((c = args.next(argc, argv)) != -1) {
     switch (c) {
-      case kCsv: csv = true; break;
-      case kNpy: npy = true; break;
+      case kCsv: format = DumpFormat::csv; ++formats_given; break;
+      case kNpy: format = DumpFormat::npy; ++formats_given; break;
+      case kFormat: format = kFormats.parse("--format", args.arg()); ++formats_given; break;
+      case kLong: layout = tkb::ArrayLayout::long_rows; ++layouts_given; break;
+      case kWide: layout = tkb::ArrayLayout::wide; ++layouts_given; break;
     }
   }
   if (args.done()) return 0;
   std::string output = std_opts.output;
-  if (csv && npy) throw usage_error("--csv and --npy exclude each other");
+  if (formats_given > 1) throw usage_error("--csv, --npy and --format exclude each other (give one)");
+  if (layouts_given > 1) throw usage_error("--long and --wide exclude each other");
   if (argc - optind != 2) throw usage_error("need FILE and ARRAY (see --help)");
+  const bool npy = format == DumpFormat::npy;
   if (npy && output.empty()) throw usage_error("--npy needs -o FILE ('-o -' for stdout)");
   if (output.empty()) output = "-";
   const std::string file = argv[optind], name = argv[optind + 1];
@@ -124,10 +95,23 @@ int body(int argc, char** argv) {
   const tkb::File f = tkb::File::open(file);
   // require() of a missing array throws the shared "missing array" message.
   const tkb::ArrayInfo& a = f.find(name) ? *f.find(name) : f.require(name, tkb::DType::f64);
-  if (npy)
+  const tkb::Schema* schema = cli::schema_of_kind(f.kind());
+  const tkb::ArraySpec* spec = schema ? schema->array(name) : nullptr;
+  const tkb::ArrayRows rows = tkb::array_rows(f, a, layout, spec ? spec->axes : std::vector<tkb::AxisSpec>{});
+  if (npy && rows.keys.empty()) {
     throwkit::npy::write(output, a.dtype, a.shape, f.payload(a));
-  else
-    throwkit::write_file_atomic(output, [&](const throwkit::ByteSink& sink) { write_csv(f, a, sink); });
+  } else if (npy) {
+    const tkb::Records rec = tkb::pack_records(f, rows);
+    throwkit::npy::write_records(output, rec.fields, rows.rows, rec.bytes);
+  } else {
+    const auto row_format = format == DumpFormat::jsonl ? throwkit::RowFormat::jsonl : throwkit::RowFormat::csv;
+    throwkit::write_file_atomic(output, [&](const throwkit::ByteSink& sink) {
+      throwkit::TextOut out(sink);
+      throwkit::RowWriter writer(out, rows.columns(), row_format);
+      tkb::write_rows(f, rows, writer);
+      out.flush();
+    });
+  }
   return 0;
 }
 

@@ -1,12 +1,15 @@
-// tk-info: print the header of .tkb files: kind, version, metadata, arrays, checksum status.
+// tk-info: print the header of .tkb files: kind, version, metadata, arrays, checksum status;
+// as text, as JSON (--json), or one metadata value (--get KEY).
 #include <getopt.h>
 
 #include <algorithm>
+#include <optional>
 #include <cstdio>
 #include <string>
 
 #include "cli/cli.hpp"
 #include "throwkit/core/error.hpp"
+#include "throwkit/io/header_json.hpp"
 #include "throwkit/io/tkb.hpp"
 
 namespace {
@@ -22,17 +25,24 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "print, per file, one line per item (greppable by the first word):\n"
       "  file, kind, version, size [bytes], checksum, meta KEY=VALUE, array NAME DTYPE [SHAPE]\n"
       "  [columns A,B,...]. A blank line separates files. FILE '-' reads standard input.\n"
-      "\n",
+      "\n"
+      "      --get KEY       print only the value of metadata KEY of the one FILE (exit 1, nothing\n"
+      "                      printed, when the file has no such key, as `git config --get`)\n"
+      "      --json          print each file's header as one JSON object per line: file, kind,\n"
+      "                      version, size, checksum, metadata (values as text), arrays (name,\n"
+      "                      dtype, shape, columns)\n",
       out);
   std_opts.help(out);
   std::fputs(
       "\n"
       "A bad file gets its one-line error on stderr and the others are still printed.\n"
-      "Exit status: 0 all files valid; 2 bad command line; 3 at least one file missing,\n"
-      "unreadable or invalid.\n"
+      "Exit status: 0 all files valid; 1 --get KEY: no such key; 2 bad command line; 3 at least\n"
+      "one file missing, unreadable or invalid.\n"
       "\n"
-      "Example:\n"
-      "  tk-info brt.tkb hedgehog.tkb | grep ^array\n",
+      "Examples:\n"
+      "  tk-info brt.tkb hedgehog.tkb | grep ^array\n"
+      "  tk-info --get cap hedgehog.tkb\n"
+      "  tk-info --json brt.tkb | python3 -m json.tool\n",
       out);
 }
 
@@ -42,7 +52,7 @@ std::string shape_text(const std::vector<int64_t>& shape) {
   return s + "]";
 }
 
-void print(const tkb::File& f) {
+void print_text(const tkb::File& f) {
   std::printf("file %s\n", f.path().c_str());
   std::printf("kind %s\n", f.kind().c_str());
   std::printf("version %u.%u\n", static_cast<unsigned>(f.major()), static_cast<unsigned>(f.minor()));
@@ -61,17 +71,38 @@ void print(const tkb::File& f) {
 }
 
 int body(int argc, char** argv) {
+  enum { kGet = 1000, kJson };
   cli::OutputOptions std_opts(nullptr, nullptr);
-  cli::OptionParser args("tk-info", {}, {&std_opts}, [&](std::FILE* out) { usage(out, std_opts); });
-  while (args.next(argc, argv) != -1) {
+  cli::OptionParser args("tk-info", {{"get", required_argument, kGet}, {"json", no_argument, kJson}}, {&std_opts},
+                         [&](std::FILE* out) { usage(out, std_opts); });
+  std::string get_key;
+  bool get = false, json = false;
+  int c;
+  while ((c = args.next(argc, argv)) != -1) {
+    switch (c) {
+      case kGet: get = true; get_key = args.arg(); break;
+      case kJson: json = true; break;
+    }
   }
   if (args.done()) return 0;
   if (optind >= argc) throw usage_error("no FILE given (see --help)");
+  if (get && json) throw usage_error("--get and --json exclude each other");
+  if (get && argc - optind != 1) throw usage_error("--get reads one FILE, got " + std::to_string(argc - optind));
+  if (get) {
+    const std::optional<std::string> value = tkb::File::open(argv[optind]).meta(get_key);
+    if (!value) return 1;  // no such key: nothing printed, as `git config --get`
+    std::printf("%s\n", value->c_str());
+    return 0;
+  }
   int status = 0;
   for (int i = optind; i < argc; ++i) {
-    if (i > optind) std::printf("\n");
+    if (i > optind && !json) std::printf("\n");
     try {
-      print(tkb::File::open(argv[i]));
+      const tkb::File f = tkb::File::open(argv[i]);
+      if (json)
+        std::printf("%s\n", tkb::header_json(f).c_str());
+      else
+        print_text(f);
     } catch (const throwkit::Error& e) {
       // Keep stdout and stderr in order when both go to one terminal or log.
       std::fflush(stdout);

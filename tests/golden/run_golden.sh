@@ -43,6 +43,8 @@ check tk-info-sample raw "$bin/tk-info" sample.tkb
 check tk-info-brt masked "$bin/tk-info" brt.tkb
 check tk-dump-brt-states raw bash -c "'$bin/tk-dump' brt.tkb states | head -n 6"
 check tk-dump-sample-table raw "$bin/tk-dump" sample.tkb table
+check tk-info-json-sample raw "$bin/tk-info" --json sample.tkb
+check tk-dump-sample-jsonl raw "$bin/tk-dump" sample.tkb idx --format jsonl
 
 [ $fails -eq 0 ] && echo "golden: all outputs match"
 exit $((fails > 0))

@@ -12,19 +12,21 @@ tkb::Schema make() {
   constexpr auto opt = tkb::Presence::optional;
   constexpr auto req = tkb::Presence::required;
   const char* joints = "the chain's joint names (metadata `joints`)";
+  // The key grid's axes (tk-dump --long): d (fixed kind only), z, phi, gamma, then k when keep > 1.
+  const std::vector<tkb::AxisSpec> keys_axes = {{"d"}, {"z"}, {"phi"}, {"gamma"}, {"k", true}};
   const std::vector<tkb::ArraySpec> arrays = {
       {"d", DType::f64, 1, "[nd]", {}, "", "m", "distance of the tip from the first joint's axis (fixed kind only)", opt},
       {"z", DType::f64, 1, "[nz]", {}, "", "m", "tip height in the base frame"},
       {"phi", DType::f64, 1, "[nphi]", {}, "", "rad", "throw yaw relative to the outward radial direction"},
       {"gamma", DType::f64, 1, "[ngamma]", {}, "", "rad", "throw pitch"},
-      {"vmax", DType::f64, -1, "KEYS [+K]", {}, "", "m/s", "best tip speed along the cell's direction; 0 in an empty cell"},
-      {"config", DType::i32, -1, "KEYS [+K]", {}, "", "", "row of `configs` reaching `vmax`; -1 = empty cell"},
+      {"vmax", DType::f64, -1, "KEYS [+K]", {}, "", "m/s", "best tip speed along the cell's direction; 0 in an empty cell", req, keys_axes},
+      {"config", DType::i32, -1, "KEYS [+K]", {}, "", "", "row of `configs` reaching `vmax`; -1 = empty cell", req, keys_axes},
       {"configs", DType::f64, 2, "[M, n]", {}, joints, "rad", "joint positions; distinct, in mesh order"},
       {"tip_pos", DType::f64, 2, "[M, 3]", {{"x", "m", ""}, {"y", "m", ""}, {"z", "m", ""}}, "", "m",
        "tip position of each row of `configs`"},
       {"config_mesh_index", DType::i64, 1, "[M]", {}, "", "",
        "flat joint-mesh index of each row (ascending; last meshed joint fastest)"},
-      {"dq_max", DType::f64, -1, "KEYS [+K] x n", {}, joints, "rad/s", "joint velocity reaching `vmax` along the cell's direction"},
+      {"dq_max", DType::f64, -1, "KEYS [+K] x n", {}, joints, "rad/s", "joint velocity reaching `vmax` along the cell's direction", req, keys_axes},
   };
   std::vector<tkb::KeySpec> keys = {
       {"kind", MetaType::choice, "", "key grid: (d, z, phi, gamma) for the fixed base, (z, phi, gamma) for the mobile one", req,

@@ -16,8 +16,11 @@ const char* descr(tkb::DType dtype) {
   throw internal_error("npy: unknown dtype");
 }
 
-std::vector<uint8_t> header(tkb::DType dtype, const std::vector<int64_t>& shape) {
-  std::string dict = std::string("{'descr': '") + descr(dtype) + "', 'fortran_order': False, 'shape': (";
+namespace {
+
+// The header around a descr text (a quoted type string or a list of fields).
+std::vector<uint8_t> header_of(const std::string& descr_text, const std::vector<int64_t>& shape) {
+  std::string dict = "{'descr': " + descr_text + ", 'fortran_order': False, 'shape': (";
   for (size_t i = 0; i < shape.size(); ++i) dict += (i ? ", " : "") + std::to_string(shape[i]);
   if (shape.size() == 1) dict += ",";  // a Python 1-tuple
   dict += "), }";
@@ -34,15 +37,39 @@ std::vector<uint8_t> header(tkb::DType dtype, const std::vector<int64_t>& shape)
   return h;
 }
 
-void write(const std::string& path, tkb::DType dtype, const std::vector<int64_t>& shape,
-           const uint8_t* data) {
-  uint64_t n = tkb::dtype_size(dtype);
-  for (int64_t d : shape) n *= static_cast<uint64_t>(d);
-  std::vector<uint8_t> h = header(dtype, shape);
+void write_bytes(const std::string& path, const std::vector<uint8_t>& h, const uint8_t* data, uint64_t n) {
   write_file_atomic(path, [&](const ByteSink& sink) {
     sink(h.data(), h.size());
     if (n) sink(data, n);
   });
+}
+
+}  // namespace
+
+std::vector<uint8_t> header(tkb::DType dtype, const std::vector<int64_t>& shape) {
+  return header_of(std::string("'") + descr(dtype) + "'", shape);
+}
+
+std::vector<uint8_t> record_header(const std::vector<Field>& fields, int64_t rows) {
+  std::string d = "[";
+  for (size_t i = 0; i < fields.size(); ++i) {
+    for (char ch : fields[i].name)
+      if (ch == '\'' || ch == '\\') throw internal_error("npy: field name '" + fields[i].name + "' has a quote");
+    d += (i ? ", ('" : "('") + fields[i].name + "', '" + descr(fields[i].dtype) + "')";
+  }
+  return header_of(d + "]", {rows});
+}
+
+void write(const std::string& path, tkb::DType dtype, const std::vector<int64_t>& shape,
+           const uint8_t* data) {
+  uint64_t n = tkb::dtype_size(dtype);
+  for (int64_t d : shape) n *= static_cast<uint64_t>(d);
+  write_bytes(path, header(dtype, shape), data, n);
+}
+
+void write_records(const std::string& path, const std::vector<Field>& fields, int64_t rows,
+                   const std::vector<uint8_t>& bytes) {
+  write_bytes(path, record_header(fields, rows), bytes.data(), bytes.size());
 }
 
 }  // namespace throwkit::npy

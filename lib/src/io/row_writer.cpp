@@ -1,35 +1,14 @@
 #include "throwkit/io/row_writer.hpp"
 
-#include <cmath>
 #include <utility>
 
 #include "throwkit/core/error.hpp"
 #include "throwkit/core/format.hpp"
+#include "throwkit/io/json_text.hpp"
 
 namespace throwkit {
 
 namespace {
-
-// A JSON string literal; the texts written here are plain names, but quotes, backslashes and
-// control bytes are escaped all the same.
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    const auto u = static_cast<unsigned char>(ch);
-    if (ch == '"' || ch == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (u < 0x20) {
-      static const char hex[] = "0123456789abcdef";
-      out += "\\u00";
-      out += hex[u >> 4];
-      out += hex[u & 15];
-    } else {
-      out += ch;
-    }
-  }
-  return out + '"';
-}
 
 std::string csv_text(const Cell& c) {
   switch (c.kind) {
@@ -43,7 +22,7 @@ std::string csv_text(const Cell& c) {
 
 std::string json_text(const Cell& c) {
   switch (c.kind) {
-    case Cell::Kind::number: return std::isfinite(c.number) ? format_double(c.number) : "null";  // JSON has no inf/nan
+    case Cell::Kind::number: return json_number(c.number);
     case Cell::Kind::integer: return std::to_string(c.integer);
     case Cell::Kind::text: return json_string(c.text);
     case Cell::Kind::none: break;

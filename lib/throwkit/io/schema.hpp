@@ -40,6 +40,15 @@ struct ColumnSpec {
   std::string description;
 };
 
+//! One key axis of a gridded array (tk-dump --long): the leading axes of the array are keyed, in
+//! order, by 1-D arrays of the same file (an axis whose array the file lacks is skipped, e.g. the
+//! optional `d` of a mobile hedgehog), or by a 0-based counter (`index`), which keys an axis only
+//! when the array has one left for it (the hedgehog's `K` axis when `keep > 1`).
+struct AxisSpec {
+  std::string name;
+  bool index = false;
+};
+
 //! One array of a kind.
 struct ArraySpec {
   std::string name;
@@ -51,13 +60,14 @@ struct ArraySpec {
   std::string unit;                 //!< unit of every element, when there is one
   std::string description;
   Presence presence = Presence::required;
+  std::vector<AxisSpec> axes;       //!< key axes of a gridded array; empty = not gridded
 
   ArraySpec(std::string name_, DType dtype_, int rank_, std::string shape_, std::vector<ColumnSpec> columns_,
             std::string column_rule_, std::string unit_, std::string description_,
-            Presence presence_ = Presence::required)
+            Presence presence_ = Presence::required, std::vector<AxisSpec> axes_ = {})
       : name(std::move(name_)), dtype(dtype_), rank(rank_), shape(std::move(shape_)), columns(std::move(columns_)),
         column_rule(std::move(column_rule_)), unit(std::move(unit_)), description(std::move(description_)),
-        presence(presence_) {}
+        presence(presence_), axes(std::move(axes_)) {}
 };
 
 //! One metadata key of a kind.
