@@ -123,6 +123,9 @@ set_tests_properties(cli_hardening PROPERTIES TIMEOUT 300)
 add_test(NAME cli_property COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_property.sh
          ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/share 60)
 set_tests_properties(cli_property PROPERTIES TIMEOUT 240)
+# Progress bars on a terminal only (a pseudo-terminal from `script`), one shared implementation.
+throwkit_cli_test(cli_progress cli_progress.sh)
+set_tests_properties(cli_progress PROPERTIES TIMEOUT 300)
 # Every tool: the one exit-status rule (README "Exit status").
 throwkit_cli_test(cli_exit_status cli_exit_status.sh)
 

@@ -150,6 +150,14 @@ rows=$(($(wc -l <"$T/g.csv") - 1))
 run 0 --grid 2,4,6 --grid-step 0.3 --no-cartesian-limit --lp full -o "$T/gf.csv" --threads 2
 [ "$(($(wc -l <"$T/gf.csv") - 1))" -eq "$rows" ] || fail "pinv and full feasible counts differ on the planar grid"
 
+# --format jsonl: the same rows, the CSV's names as keys; no file at all when nothing is feasible.
+run 0 --grid 2,4,6 --grid-step 0.3 --no-cartesian-limit --format jsonl -o "$T/g.jsonl"
+/usr/bin/python3 "$(dirname "$0")/jsonl_matches_csv.py" "$T/g.jsonl" "$T/g.csv" || fail "flip-solve --format jsonl differs from its CSV"
+run 1 --grid 2,4 --grid-step 0.3 --no-cartesian-limit --format jsonl -o "$T/none.jsonl"
+[ ! -e "$T/none.jsonl" ] || fail "flip-solve -o left a file when no flip is feasible"
+run 2 --grid 2,4,6 --format xml -o "$T/x.jsonl"
+grep -qx "flip-solve: --format: 'xml' is not one of csv, jsonl" "$T/err" || fail "--format xml: $(cat "$T/err")"
+
 if [ "$fails" -ne 0 ]; then
   echo "$fails failure(s)"
   exit 1

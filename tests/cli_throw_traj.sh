@@ -117,5 +117,13 @@ if [ -x "$BIN/flip-solve" ]; then
   ! grep -q "FLIPSET\|no column" "$T/err" || fail "FLIPSET input: $(cat "$T/err")"
 fi
 
+# --samples (the name --csv is an alias of) with --format jsonl: the CSV's rows and names.
+run 0 --q $Q --dq $DQ --samples "$T/s.jsonl" --format jsonl --release-delay 0.03 -q
+/usr/bin/python3 "$(dirname "$0")/jsonl_matches_csv.py" "$T/s.jsonl" "$T/t.csv" || fail "throw-traj --format jsonl differs from its CSV"
+run 0 --q $Q --dq $DQ --samples "$T/s.csv" --release-delay 0.03 -q
+cmp -s "$T/s.csv" "$T/t.csv" || fail "--samples differs from --csv"
+run 2 --q $Q --dq $DQ --format jsonl
+one_line_error "--format without --samples" "--format: has no effect without --samples FILE"
+
 [ "$fails" -eq 0 ] && echo "cli_throw_traj: all passed"
 exit $((fails > 0))

@@ -201,14 +201,7 @@ EOF2
 
 # ---- tk-dump --format jsonl, aliases ------------------------------------------------------------
 "$dump" "$tmp/s.tkb" table --format jsonl >"$tmp/table.jsonl" || fail "tk-dump --format jsonl: exit $?"
-"$py" - "$tmp/table.jsonl" "$tmp/table.csv" <<'EOF2' || fail "tk-dump jsonl differs from the CSV"
-import json, sys
-rows = [json.loads(l) for l in open(sys.argv[1])]
-lines = open(sys.argv[2]).read().split("\n")[:-1]
-head = lines[0].split(",")
-csv = [dict(zip(head, map(float, l.split(",")))) for l in lines[1:]]
-assert rows == csv and list(rows[0]) == head, (rows, csv)
-EOF2
+"$py" "$(dirname "$0")/jsonl_matches_csv.py" "$tmp/table.jsonl" "$tmp/table.csv" || fail "tk-dump jsonl differs from the CSV"
 "$dump" "$tmp/s.tkb" table --format csv | cmp -s - "$tmp/table.csv" || fail "tk-dump --format csv differs from the default"
 "$dump" "$tmp/s.tkb" table --csv --wide | cmp -s - "$tmp/table.csv" || fail "tk-dump --csv --wide of a table differs"
 "$dump" "$tmp/s.tkb" idx --format jsonl | head -n1 | grep -qx '{"c0":-100,"c1":-93}' || fail "tk-dump jsonl integers"

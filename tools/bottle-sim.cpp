@@ -20,7 +20,6 @@ using namespace throwkit;
 const cli::Choices<BottleIntegrator> kIntegrators({BottleIntegrator::rk4, BottleIntegrator::dopri},
                                                   integrator_name);
 const cli::Choices<bool> kLandingModels({{"impact", false}, {"tilt", true}});  // true: tilt model
-const cli::Choices<RowFormat> kFormats({RowFormat::csv, RowFormat::jsonl}, row_format_name);
 
 void usage(FILE* out, const cli::OutputOptions& std_opts) {
   std::fprintf(out,
@@ -59,7 +58,7 @@ void usage(FILE* out, const cli::OutputOptions& std_opts) {
       "Output:\n"
       "      --trajectory FILE    CSV t,x,y,theta,vx,vy,omega,com_x,com_y,energy, one row per step\n"
       "      --format F           %s [csv]\n",
-      kIntegrators.names().c_str(), kLandingModels.names().c_str(), kFormats.names().c_str());
+      kIntegrators.names().c_str(), kLandingModels.names().c_str(), cli::row_formats().names().c_str());
   std_opts.help(out);
   std::fputs(
       "\n"
@@ -171,7 +170,7 @@ int body(int argc, char** argv) {
       case kUprightTol: upright_tol = cli::parse_angle("--upright-tol", arg); break;
       case kLandingModel: tilt_model = kLandingModels.parse("--landing-model", arg); break;
       case kTrajectory: trajectory = arg; break;
-      case kFormat: format = kFormats.parse("--format", arg); break;
+      case kFormat: format = cli::row_formats().parse("--format", arg); break;
     }
   }
   if (args.done()) return 0;

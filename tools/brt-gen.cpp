@@ -9,6 +9,7 @@
 #include "throwkit/brt/brt_file.hpp"
 #include "cli/cli.hpp"
 #include "throwkit/core/error.hpp"
+#include "throwkit/core/progress.hpp"
 
 namespace {
 
@@ -59,7 +60,7 @@ brt::Interval parse_interval(const std::string& opt, const std::string& text, bo
 
 int body(int argc, char** argv) {
   enum { kLandVr = 1000, kLandVz, kHorizon, kDt, kGravity, kDrag, kDz, kPitch, kVmax, kMem };
-  cli::OutputOptions std_opts("output .tkb file, '-' = stdout (required)", "no summary line on stderr");
+  cli::OutputOptions std_opts("output .tkb file, '-' = stdout (required)", "no progress bar or summary line on stderr");
   cli::OptionParser args("brt-gen",
                          {{"land-vr", required_argument, kLandVr}, {"land-vz", required_argument, kLandVz},
                           {"horizon", required_argument, kHorizon}, {"dt", required_argument, kDt},
@@ -92,7 +93,14 @@ int body(int argc, char** argv) {
   cli::refuse_binary_to_terminal("-o", output, "a BRT .tkb file");
 
   throwkit::require_writable_folder(output);  // before the work, not after it
-  const brt::Result r = brt::generate(p);  // validates and checks memory before any work
+  // A bar with ETA on a terminal once the run has taken a second; silent otherwise.
+  throwkit::Progress progress("brt-gen", !std_opts.quiet && throwkit::stderr_is_terminal());
+  // generate() validates and checks memory before any work.
+  const brt::Result r = brt::generate(p, [&](long done, long total) {
+    if (done == 1) progress.start("landing velocities", static_cast<uint64_t>(total));
+    progress.add(1);
+  });
+  progress.finish();
   if (r.rows == 0) {
     std::fprintf(stderr, "brt-gen: no state passes the filters (%ld generated); nothing written\n",
                  r.generated);

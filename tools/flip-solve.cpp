@@ -10,6 +10,7 @@
 #include "throwkit/io/row_writer.hpp"
 #include "cli/cli.hpp"
 #include "throwkit/core/error.hpp"
+#include "throwkit/core/progress.hpp"
 #include "throwkit/flip/bottle_axis.hpp"
 #include "throwkit/flip/flip_solve.hpp"
 #include "throwkit/flip/flipset.hpp"
@@ -79,6 +80,8 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
   cli::RobotOptions::help(out);
   std::fputs("Output:\n", out);
   std::fputs("      --flipset FILE       also write a FLIPSET .tkb file (docs/FORMAT.md)\n", out);
+  std::fprintf(out, "      --format F           rows as %s (JSON Lines: the CSV's names as keys) [csv]\n",
+               cli::row_formats().names().c_str());
   std_opts.help(out);
   std::fputs(
       "\n"
@@ -88,7 +91,7 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "\n"
       "Example:\n"
       "  flip-solve --grid 2,4,6 --grid-step 0.1 --base-q 0,0,0,0,0,0,0.785398 \\\n"
-      "      --no-cartesian-limit --flipset flips.tkb > flips.csv\n",
+      "      --no-cartesian-limit --flipset flips.tkb -o flips.csv\n",
       out);
 }
 
@@ -104,11 +107,11 @@ Eigen::VectorXd to_vec(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-// The CSV of the feasible flips: header line, then one %.17g row per flip, written atomically.
-void write_csv(const std::string& path, int n, const std::vector<FlipSolution>& sols) {
+// The feasible flips as CSV (header line, then one row per flip) or JSON Lines, written atomically.
+void write_rows(const std::string& path, int n, const std::vector<FlipSolution>& sols, RowFormat format) {
   write_file_atomic(path, [&](const ByteSink& sink) {
     TextOut out(sink);
-    RowWriter rows(out, flip_columns(n));
+    RowWriter rows(out, flip_columns(n), format);
     for (const auto& s : sols)
       if (s.feasible) rows.numbers(flip_row(s));
     out.flush();
@@ -119,11 +122,12 @@ int body(int argc, char** argv) {
   enum {
     kQ = 1000, kGrid, kGridStep, kBaseQ, kLandZ, kLandPitch, kLandX, kTurn, kLp, kPinvSolver, kVzGrid,
     kVzTol, kCart, kNoCart, kNoRot, kCartV, kCartW, kImpulse, kForce, kDuration, kNode, kM1, kM2,
-    kLength, kHeight, kRadius, kGravity, kAxis, kTilt, kFlipset, kPointMass, kMaxMem
+    kLength, kHeight, kRadius, kGravity, kAxis, kTilt, kFlipset, kPointMass, kMaxMem, kFormat
   };
   cli::RobotOptions robot_opts;
   cli::ThreadsOption threads;
-  cli::OutputOptions std_opts("CSV file [stdout]", "no summary line on stderr", "-");
+  cli::OutputOptions std_opts("rows file [stdout]; not written when no flip is feasible",
+                              "no progress bar or summary line on stderr", "-");
   cli::OptionParser args(
       "flip-solve",
       {{"q", required_argument, kQ}, {"grid", required_argument, kGrid},
@@ -143,7 +147,8 @@ int body(int argc, char** argv) {
        {"height", required_argument, kHeight}, {"radius", required_argument, kRadius},
        {"gravity", required_argument, kGravity}, {"bottle-axis", required_argument, kAxis},
        {"max-axis-tilt", required_argument, kTilt}, {"flipset", required_argument, kFlipset},
-       {"point-mass", no_argument, kPointMass}, {"max-memory", required_argument, kMaxMem}},
+       {"point-mass", no_argument, kPointMass}, {"max-memory", required_argument, kMaxMem},
+       {"format", required_argument, kFormat}},
       {&robot_opts, &threads, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); });
 
   FlipOptions o;
@@ -157,6 +162,7 @@ int body(int argc, char** argv) {
   std::optional<double> cart_v, cart_w;
   BottleForce force = default_release_force();
   BottleAxis axis = BottleAxis::z;
+  RowFormat format = RowFormat::csv;
 
   int c;
   while ((c = args.next(argc, argv)) != -1) {
@@ -199,6 +205,7 @@ int body(int argc, char** argv) {
       case kFlipset: flipset = arg; break;
       case kPointMass: o.point_mass = true; break;
       case kMaxMem: max_memory = cli::parse_size("--max-memory", arg); break;
+      case kFormat: format = cli::row_formats().parse("--format", arg); break;
     }
   }
   if (args.done()) return 0;
@@ -234,7 +241,11 @@ int body(int argc, char** argv) {
     if (!have_base_q) base_q.assign(base.data(), base.data() + base.size());
     qs = flip_grid(robot, base, grid, grid_step, max_memory);
   }
-  const std::vector<FlipSolution> sols = flip_solve_all(robot, o, qs, threads.threads);
+  // A bar with ETA on a terminal once the grid has run for a second; silent otherwise.
+  Progress progress("flip-solve", !std_opts.quiet && stderr_is_terminal());
+  progress.start("configurations", qs.size());
+  const std::vector<FlipSolution> sols = flip_solve_all(robot, o, qs, threads.threads, &progress);
+  progress.finish();
 
   long feasible = 0;
   const std::vector<std::string> columns = flip_columns(n);
@@ -268,7 +279,7 @@ int body(int argc, char** argv) {
     write_flipset(flipset, robot, o, run, sols);
   };
   // The FLIPSET and the CSV are one result: a failed CSV removes the FLIPSET again.
-  write_output_pair(flipset, write_flipset_file, [&] { write_csv(output, n, sols); });
+  write_output_pair(flipset, write_flipset_file, [&] { write_rows(output, n, sols, format); });
   if (!std_opts.quiet)
     std::fprintf(stderr, "flip-solve: %ld of %zu configurations feasible (%s)\n", feasible, qs.size(),
                  mode.c_str());

@@ -47,14 +47,16 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "                           [Panda ready pose 0,-pi/4,0,-3pi/4,0,pi/2,pi/4]\n",
       out);
   cli::RobotOptions::help(out);
-  std::fputs(
-      "      --csv FILE           samples throw,t,q1..,dq1..,ddq1..,gripper,phase at --rate [none]\n"
+  std::fprintf(out,
+      "      --samples FILE       samples throw,t,q1..,dq1..,ddq1..,gripper,phase at --rate [none]\n"
+      "      --csv FILE           alias of --samples FILE\n"
+      "      --format F           the samples as %s (JSON Lines: the CSV's names as keys) [csv]\n"
       "      --rate HZ            sample rate, at most 100000; the release instant falls on a\n"
       "                           sample [1000]\n"
       "      --release-delay S    gripper open command S seconds before release, 0..10 [s] [0]\n"
       "      --no-cartesian-limit joint limits only (Cartesian peaks are still reported)\n"
       "      --select duration    per target keep the throw with the shortest approach [keep all]\n",
-      out);
+      cli::row_formats().names().c_str());
   std_opts.help(out);
   std::fputs(
       "\n"
@@ -74,13 +76,14 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
 }
 
 int body(int argc, char** argv) {
-  enum { kRow = 1000, kQ, kDq, kStart, kCsv, kRate, kDelay, kNoCart, kSelect };
+  enum { kRow = 1000, kQ, kDq, kStart, kCsv, kRate, kDelay, kNoCart, kSelect, kFormat };
   cli::RobotOptions robot_opts;
   cli::OutputOptions std_opts("TRAJECTORY .tkb with every planned throw [none]", "no per-throw lines on stderr");
   cli::OptionParser args("throw-traj",
                          {{"input", required_argument, 'i'}, {"row", required_argument, kRow},
                           {"q", required_argument, kQ}, {"dq", required_argument, kDq},
                           {"start", required_argument, kStart}, {"csv", required_argument, kCsv},
+                          {"samples", required_argument, kCsv}, {"format", required_argument, kFormat},
                           {"rate", required_argument, kRate}, {"release-delay", required_argument, kDelay},
                           {"no-cartesian-limit", no_argument, kNoCart}, {"select", required_argument, kSelect}},
                          {&robot_opts, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); }, "i:");
@@ -88,7 +91,8 @@ int body(int argc, char** argv) {
   std::string input, csv, qtext, dqtext, starttext, rate_text, delay_text;
   long row = -1;
   double rate = 1000, delay = 0;
-  bool cartesian = true, select = false;
+  bool cartesian = true, select = false, have_format = false;
+  throwkit::RowFormat format = throwkit::RowFormat::csv;
   int c;
   while ((c = args.next(argc, argv)) != -1) {
     const std::string& arg = args.arg();
@@ -108,6 +112,10 @@ int body(int argc, char** argv) {
         delay_text = arg;
         break;
       case kNoCart: cartesian = false; break;
+      case kFormat:
+        format = cli::row_formats().parse("--format", arg);
+        have_format = true;
+        break;
       case kSelect:
         // One selection only; its message names it ("is not a selection (duration)").
         if (arg != "duration") throw usage_error("--select: '" + arg + "' is not a selection (duration)");
@@ -126,6 +134,7 @@ int body(int argc, char** argv) {
   if (!(rate > 0 && rate <= 100000)) throw usage_error("--rate: must be in (0, 100000] Hz, got " + rate_text);
   if (!(delay >= 0 && delay <= 10)) throw usage_error("--release-delay: must be in [0, 10] s, got " + delay_text);
   if (output == "-" && csv == "-") throw usage_error("-o and --csv cannot both be '-' (stdout)");
+  if (have_format && csv.empty()) throw usage_error("--format: has no effect without --samples FILE");
   if (!output.empty()) throwkit::require_writable_folder(output);
   if (!csv.empty()) throwkit::require_writable_folder(csv);
 
@@ -205,7 +214,7 @@ int body(int argc, char** argv) {
   m.release_delay = delay;
   m.cartesian = cartesian;
   if (!output.empty()) tj::make_trajectory_writer(recs, m).write(output);
-  if (!csv.empty()) tj::write_trajectory_csv(csv, recs, rate);
+  if (!csv.empty()) tj::write_trajectory_csv(csv, recs, rate, format);
   if (!quiet)
     std::fprintf(stderr, "throw-traj: %zu trajectories of %zu release states (%ld infeasible)%s\n", recs.size(),
                  rows.size(), failed, select ? ", shortest approach per target" : "");

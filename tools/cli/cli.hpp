@@ -9,6 +9,7 @@
 #include "cli/option_groups.hpp"
 #include "cli/option_parser.hpp"
 #include "cli/parse.hpp"
+#include "cli/row_formats.hpp"
 #include "cli/run_tool.hpp"
 #include "cli/streams.hpp"
 #include "throwkit/core/format.hpp"

@@ -1,5 +1,7 @@
 #include "throwkit/flip/flip_solve.hpp"
 
+#include "throwkit/core/progress.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -521,7 +523,8 @@ std::vector<Eigen::VectorXd> flip_grid(const RobotModel& robot, const Eigen::Vec
 }
 
 std::vector<FlipSolution> flip_solve_all(const RobotModel& robot, const FlipOptions& options,
-                                         const std::vector<Eigen::VectorXd>& qs, int threads) {
+                                         const std::vector<Eigen::VectorXd>& qs, int threads,
+                                         Progress* progress) {
   std::vector<FlipSolution> out(qs.size());
   if (qs.empty()) {
     FlipSolver check(robot, options);  // still refuse bad options
@@ -535,7 +538,9 @@ std::vector<FlipSolution> flip_solve_all(const RobotModel& robot, const FlipOpti
   parallel_for(static_cast<int64_t>(chunks), thread_count(threads), [&](int64_t chunk, int) {
     FlipSolver solver(robot, options);
     const size_t i = static_cast<size_t>(chunk) * kChunk;
-    for (size_t k = i; k < std::min(qs.size(), i + kChunk); ++k) out[k] = solver.solve(qs[k]);
+    const size_t end = std::min(qs.size(), i + kChunk);
+    for (size_t k = i; k < end; ++k) out[k] = solver.solve(qs[k]);
+    if (progress) progress->add(end - i);
   });
   return out;
 }

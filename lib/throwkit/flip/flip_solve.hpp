@@ -20,6 +20,8 @@
 
 namespace throwkit {
 
+class Progress;
+
 //! Which LP: pinv (report: q̇ = J⁺ u, affine in v_r) or full (J q̇ = u, q̇ free in the box).
 enum class FlipLp { pinv, full };
 //! "pinv" / "full".
@@ -130,8 +132,10 @@ Eigen::VectorXd flip_default_base_q(int dof);
 BottleForce default_release_force();
 
 //! Solves every configuration (rows of qs), on `threads` threads (0 = every core, the core
-//! thread pool); results in input order and the same for any thread count.
+//! thread pool); results in input order and the same for any thread count. `progress`, when
+//! given, gets add(n) as chunks of n configurations finish (the caller starts its phase).
 std::vector<FlipSolution> flip_solve_all(const RobotModel& robot, const FlipOptions& options,
-                                         const std::vector<Eigen::VectorXd>& qs, int threads);
+                                         const std::vector<Eigen::VectorXd>& qs, int threads,
+                                         Progress* progress = nullptr);
 
 }  // namespace throwkit

@@ -1,10 +1,11 @@
-// Sampled trajectories as CSV for a joint position controller:
-// throw,t,q1..qN,dq1..dqN,ddq1..ddqN,gripper,phase at a fixed rate.
+// Sampled trajectories as CSV (or JSON Lines, the same names as keys) for a joint position
+// controller: throw,t,q1..qN,dq1..dqN,ddq1..ddqN,gripper,phase at a fixed rate.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "throwkit/io/row_writer.hpp"
 #include "throwkit/trajectory/trajectory_file.hpp"
 
 namespace throwkit::trajectory {
@@ -13,6 +14,8 @@ namespace throwkit::trajectory {
 //! atomically to PATH ("-" = stdout). t_k = k / rate; the release falls on a sample when the
 //! planner's time grid was 1 / rate. gripper = 1 from the open command on, else 0; phase is
 //! approach (before release), release (the release sample), brake, rest (after t_end).
-void write_trajectory_csv(const std::string& path, const std::vector<TrajectoryRecord>& records, double rate);
+//! Numbers are format_double (shortest exact text).
+void write_trajectory_csv(const std::string& path, const std::vector<TrajectoryRecord>& records, double rate,
+                          RowFormat format = RowFormat::csv);
 
 }  // namespace throwkit::trajectory

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Progress with ETA (issue 13): on a terminal, every long run draws the shared bar on stderr
+# ("TOOL: PHASE [###...]  NN% ETA N s", redrawn with '\r', cleared at the end); with stderr
+# redirected to a file or with -q, nothing of it. The terminal is `script`'s pseudo-terminal.
+#   Usage: cli_progress.sh BIN_DIR SHARE_DIR
+set -u
+bin=$(cd "$1" && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+# Runs long enough (over a second, the bar's delay) on 2 shared cores, short enough for CTest.
+BRT=(--drag 0.3 --land-vr 0.1:0.1:4 --land-vz -8:0.1:-0.5 --horizon 2)
+FLIP=(--grid 2,4,6 --grid-step 0.05 --base-q 0,0,0,0,0,0,0.785398 --no-cartesian-limit --threads 1)
+
+# on_tty NAME CMD...: runs CMD with a terminal as stdout and stderr; the screen bytes in NAME.tty.
+on_tty() {
+  local name=$1; shift
+  local cmd
+  printf -v cmd '%q ' "$@"
+  script -qec "$cmd" /dev/null >"$tmp/$name.tty" 2>&1 </dev/null
+}
+
+# check_bar TOOL PHASE NAME: the screen shows a bar with ETA for PHASE, then clears it.
+check_bar() {
+  local tool=$1 phase=$2 name=$3
+  grep -aqE "$tool: $phase \[[#.]{30}\] +[0-9]+% ETA [0-9]+ s" "$tmp/$name.tty" ||
+    fail "$name: no '$tool: $phase [...] NN% ETA N s' bar on the terminal: $(tr '\r' '\n' <"$tmp/$name.tty" | head -c 300)"
+  grep -aq $'\r\033\[K' "$tmp/$name.tty" || fail "$name: the bar is not cleared at the end"
+}
+
+cd "$tmp" || exit 1
+on_tty brt "$bin/brt-gen" "${BRT[@]}" -o brt.tkb || fail "brt-gen on a terminal: exit $?"
+check_bar brt-gen "landing velocities" brt
+on_tty flip "$bin/flip-solve" "${FLIP[@]}" -o flips.csv || fail "flip-solve on a terminal: exit $?"
+check_bar flip-solve configurations flip
+[ -s flips.csv ] || fail "flip-solve on a terminal wrote no rows"
+grep -aq ETA flips.csv && fail "flip-solve: the bar went into the output file"
+
+# -q on a terminal: no bar. stderr to a file: no bar (only the summary line).
+on_tty brtq "$bin/brt-gen" "${BRT[@]}" -q -o brt-q.tkb || fail "brt-gen -q: exit $?"
+grep -aq ETA "$tmp/brtq.tty" && fail "brt-gen -q drew a bar"
+"$bin/brt-gen" "${BRT[@]}" -o brt2.tkb 2>"$tmp/brt.err" || fail "brt-gen (stderr to a file): exit $?"
+grep -aq 'ETA\|\[#' "$tmp/brt.err" && fail "brt-gen drew a bar into a file: $(head -c 200 "$tmp/brt.err")"
+[ "$(wc -l <"$tmp/brt.err")" -eq 1 ] || fail "brt-gen stderr to a file: want only the summary line, got $(cat "$tmp/brt.err")"
+"$bin/flip-solve" "${FLIP[@]}" -o flips2.csv 2>"$tmp/flip.err" || fail "flip-solve (stderr to a file): exit $?"
+grep -aq 'ETA' "$tmp/flip.err" && fail "flip-solve drew a bar into a file"
+cmp -s flips.csv flips2.csv || fail "flip-solve output differs with and without the bar"
+[ "$("$bin/tk-dump" brt.tkb states | md5sum)" = "$("$bin/tk-dump" brt2.tkb states | md5sum)" ] ||
+  fail "brt-gen states differ with and without the bar"
+
+[ $fails -eq 0 ] && echo "cli_progress: all checks passed"
+exit $((fails > 0))
