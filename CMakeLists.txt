@@ -43,3 +43,5 @@ if(BUILD_TESTING)
 endif()
 
 install(DIRECTORY share/ DESTINATION ${CMAKE_INSTALL_DATADIR}/throwkit)
+# find_package(throwkit) and pkg-config, man pages, bash completion, docs and scripts.
+include(cmake/install_extras.cmake)

@@ -79,6 +79,7 @@ add_library(throwkit SHARED
 target_include_directories(throwkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   ${orocos_kdl_INCLUDE_DIRS}
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(throwkit
@@ -88,4 +89,15 @@ target_link_libraries(throwkit
 target_compile_definitions(throwkit PRIVATE
   THROWKIT_SOURCE_SHARE_DIR="${PROJECT_SOURCE_DIR}/share"
   THROWKIT_INSTALL_SHARE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/throwkit")
-install(TARGETS throwkit LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# A versioned shared library: libthrowkit.so -> libthrowkit.so.MAJOR.MINOR (the soname; 0.x
+# releases may change the ABI in every minor) -> libthrowkit.so.VERSION.
+set_target_properties(throwkit PROPERTIES VERSION ${PROJECT_VERSION}
+                                          SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+add_library(throwkit::throwkit ALIAS throwkit)
+install(TARGETS throwkit EXPORT throwkitTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Public headers: include/throwkit/<area>/<concept>.hpp, and the generated version header.
+install(DIRECTORY throwkit/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/throwkit FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/throwkit/core/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/throwkit/core)

@@ -15,6 +15,7 @@ packages=(
   clang libclang-rt-14-dev           # libFuzzer target for the file reader
   python3-numpy                      # checks that .npy exports load in NumPy
   gnuplot-nox                        # plotting scripts
+  groff-base                         # checks that the generated man pages format cleanly
   slurm-wlm munge                    # the Slurm recipe's test on a real single-node Slurm
 )
 

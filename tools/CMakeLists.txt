@@ -10,6 +10,8 @@ function(throwkit_tool name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE throwkit_cli throwkit throwkit_warnings)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # Every tool gets a man page and bash completion (cmake/install_extras.cmake).
+  set_property(GLOBAL APPEND PROPERTY THROWKIT_TOOLS ${name})
 endfunction()
 
 throwkit_tool(brt-gen)

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Writes a tool's man page (section 1) from its own --help and --version text, so the page and
+# the help cannot drift: run at build time by CMake for every tool (build/man/TOOL.1).
+#   Usage: man-from-help.sh TOOL_BINARY OUT.1 [SEE_ALSO_TOOL...]
+set -euo pipefail
+[ $# -ge 2 ] || { echo "usage: man-from-help.sh TOOL_BINARY OUT.1 [SEE_ALSO_TOOL...]" >&2; exit 2; }
+tool=$1 out=$2
+shift 2
+name=$(basename "$tool")
+help=$("$tool" --help)
+version=$("$tool" --version | sed -n 's/^.*(throwkit \(.*\))$/\1/p')
+[ -n "$version" ] || { echo "man-from-help.sh: $name --version has no '(throwkit VERSION)'" >&2; exit 1; }
+usage=$(printf '%s\n' "$help" | sed -n '1s/^Usage: //p')
+[ -n "$usage" ] || { echo "man-from-help.sh: $name --help does not start with 'Usage: '" >&2; exit 1; }
+# The first sentence of the description line is the page's one-line summary.
+summary=$(printf '%s\n' "$help" | sed -n '2{s/\([.:]\) .*$/\1/;s/[.:]$//;p}')
+# roff: a backslash is \e; a line starting with '.' or "'" would be a request, \& keeps it text.
+roff() { sed -e 's/\\/\\e/g' -e "s/^\\([.']\\)/\\\\\\&\\1/" -e 's/-/\\-/g'; }
+tmp=$out.tmp.$$
+trap 'rm -f "$tmp"' EXIT
+{
+  printf '.TH %s 1 "" "throwkit %s" "throwkit manual"\n' "$(printf '%s' "$name" | tr a-z A-Z)" "$version"
+  printf '.SH NAME\n%s \\- %s\n' "$(printf '%s' "$name" | roff)" "$(printf '%s' "$summary" | roff)"
+  printf '.SH SYNOPSIS\n.B %s\n%s\n' "$(printf '%s' "$name" | roff)" "$(printf '%s' "${usage#"$name"}" | sed 's/^ //' | roff)"
+  printf '.SH DESCRIPTION\nThe text of\n.B %s \\-\\-help\n(generated from it):\n.PP\n.nf\n' "$(printf '%s' "$name" | roff)"
+  printf '%s\n' "$help" | tail -n +2 | roff
+  printf '.fi\n'
+  if [ $# -gt 0 ]; then
+    printf '.SH SEE ALSO\n'
+    see=""
+    for t in "$@"; do [ "$t" = "$name" ] || see="$see${see:+, }\\fB$(printf '%s' "$t" | roff)\\fR(1)"; done
+    printf '%s\n' "$see"
+  fi
+  printf '.SH VERSION\nthrowkit %s\n' "$(printf '%s' "$version" | roff)"
+} >"$tmp"
+mv "$tmp" "$out"
+trap - EXIT
