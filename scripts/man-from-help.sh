@@ -10,10 +10,13 @@ name=$(basename "$tool")
 help=$("$tool" --help)
 version=$("$tool" --version | sed -n 's/^.*(throwkit \(.*\))$/\1/p')
 [ -n "$version" ] || { echo "man-from-help.sh: $name --version has no '(throwkit VERSION)'" >&2; exit 1; }
-usage=$(printf '%s\n' "$help" | sed -n '1s/^Usage: //p')
-[ -n "$usage" ] || { echo "man-from-help.sh: $name --help does not start with 'Usage: '" >&2; exit 1; }
-# The first sentence of the description line is the page's one-line summary.
-summary=$(printf '%s\n' "$help" | sed -n '2{s/\([.:]\) .*$/\1/;s/[.:]$//;p}')
+# SYNOPSIS: the "Usage:" line and the indented lines that repeat the tool's name after it.
+n_usage=$(printf '%s\n' "$help" | awk -v t="$name" 'NR == 1 { n = 1; next } $1 == t && /^ / { n++; next } { exit } END { print n }')
+usage=$(printf '%s\n' "$help" | head -n "$n_usage" | sed -e '1s/^Usage: //' -e 's/^ *//')
+[ "$(printf '%s\n' "$help" | head -c 7)" = "Usage: " ] || { echo "man-from-help.sh: $name --help does not start with 'Usage: '" >&2; exit 1; }
+# NAME: the first sentence (up to ': ' or '. X') of the description paragraph that follows.
+summary=$(printf '%s\n' "$help" | tail -n +"$((n_usage + 1))" | awk 'NF == 0 { exit } { printf "%s%s", (NR > 1 ? " " : ""), $0 }' |
+  sed -e 's/: .*$//' -e 's/\. [A-Z(].*$//' -e 's/[.:]$//')
 # roff: a backslash is \e; a line starting with '.' or "'" would be a request, \& keeps it text.
 roff() { sed -e 's/\\/\\e/g' -e "s/^\\([.']\\)/\\\\\\&\\1/" -e 's/-/\\-/g'; }
 tmp=$out.tmp.$$
@@ -21,9 +24,12 @@ trap 'rm -f "$tmp"' EXIT
 {
   printf '.TH %s 1 "" "throwkit %s" "throwkit manual"\n' "$(printf '%s' "$name" | tr a-z A-Z)" "$version"
   printf '.SH NAME\n%s \\- %s\n' "$(printf '%s' "$name" | roff)" "$(printf '%s' "$summary" | roff)"
-  printf '.SH SYNOPSIS\n.B %s\n%s\n' "$(printf '%s' "$name" | roff)" "$(printf '%s' "${usage#"$name"}" | sed 's/^ //' | roff)"
+  printf '.SH SYNOPSIS\n'
+  printf '%s\n' "$usage" | while IFS= read -r line; do
+    printf '.B %s\n%s\n.br\n' "$(printf '%s' "$name" | roff)" "$(printf '%s' "${line#"$name"}" | sed 's/^ //' | roff)"
+  done
   printf '.SH DESCRIPTION\nThe text of\n.B %s \\-\\-help\n(generated from it):\n.PP\n.nf\n' "$(printf '%s' "$name" | roff)"
-  printf '%s\n' "$help" | tail -n +2 | roff
+  printf '%s\n' "$help" | tail -n +"$((n_usage + 1))" | roff
   printf '.fi\n'
   if [ $# -gt 0 ]; then
     printf '.SH SEE ALSO\n'

@@ -12,6 +12,9 @@ trap 'rm -rf "$tmp"' EXIT
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 p=$tmp/prefix
+# A sanitizer build installs an instrumented library: its users compile with the same flags.
+san=()
+grep -qx 'THROWKIT_SANITIZE:BOOL=ON' "$build/CMakeCache.txt" && san=(-fsanitize=address,undefined)
 
 cmake --install "$build" --prefix "$p" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; echo "FAIL: cmake --install"; exit 1; }
 libdir=$(sed -n 's/^libdir=\${prefix}\///p' "$p"/lib*/pkgconfig/throwkit.pc 2>/dev/null)
@@ -61,7 +64,8 @@ done
   fail "installed hedgehog-build did not use the installed share folder: $("$p/bin/tk-info" --get robot "$tmp/fr3.tkb")"
 
 # ---- downstream project: find_package(throwkit) -------------------------------------------------
-cmake -S "$src/tests/downstream" -B "$tmp/ds" -DCMAKE_PREFIX_PATH="$p" -DCMAKE_BUILD_TYPE=Release >"$tmp/ds.log" 2>&1 &&
+cmake -S "$src/tests/downstream" -B "$tmp/ds" -DCMAKE_PREFIX_PATH="$p" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_CXX_FLAGS="${san[*]}" >"$tmp/ds.log" 2>&1 &&
   cmake --build "$tmp/ds" >>"$tmp/ds.log" 2>&1 || { cat "$tmp/ds.log"; fail "downstream CMake project did not build"; }
 if [ -x "$tmp/ds/downstream" ]; then
   out=$("$tmp/ds/downstream" "$tmp/ds.tkb") || fail "downstream (CMake) run: exit $?"
@@ -74,7 +78,7 @@ fi
 # ---- downstream with pkg-config -----------------------------------------------------------------
 if flags=$(PKG_CONFIG_PATH="$p/$libdir/pkgconfig" pkg-config --cflags --libs throwkit); then
   # shellcheck disable=SC2086  # flags are words
-  g++ -O1 "$src/tests/downstream/main.cpp" -o "$tmp/ds-pc" $flags -Wl,-rpath,"$p/$libdir" 2>"$tmp/pc.log" ||
+  g++ -O1 "${san[@]}" "$src/tests/downstream/main.cpp" -o "$tmp/ds-pc" $flags -Wl,-rpath,"$p/$libdir" 2>"$tmp/pc.log" ||
     { cat "$tmp/pc.log"; fail "downstream did not build with pkg-config"; }
   [ -x "$tmp/ds-pc" ] && { [ "$("$tmp/ds-pc" "$tmp/pc.tkb")" = "throwkit $version kind=DOWNSTREAM speed=0.2 v[2]=0.3" ] ||
     fail "downstream (pkg-config) output"; }
