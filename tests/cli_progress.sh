@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Progress with ETA (issue 13): on a terminal, every long run draws the shared bar on stderr
-# ("TOOL: PHASE [###...]  NN% ETA N s", redrawn with '\r', cleared at the end); with stderr
+# ("TOOL: PHASE [###...]  NN% ETA N s", redrawn with '\r', cleared at the end): brt-gen,
+# flip-solve grids, throw-traj batches, hedgehog-build (Progress::render: test_hedgehog_grid); with stderr
 # redirected to a file or with -q, nothing of it. The terminal is `script`'s pseudo-terminal.
 #   Usage: cli_progress.sh BIN_DIR SHARE_DIR
 set -u
@@ -37,6 +38,19 @@ on_tty flip "$bin/flip-solve" "${FLIP[@]}" -o flips.csv || fail "flip-solve on a
 check_bar flip-solve configurations flip
 [ -s flips.csv ] || fail "flip-solve on a terminal wrote no rows"
 grep -aq ETA flips.csv && fail "flip-solve: the bar went into the output file"
+
+# throw-traj: a THROWSET batch of 800 copies of one release state.
+for _ in $(seq 800); do echo "0 0.2 0 -1.8 0 2.0 0.8   0 1.2 0 1.0 0 0.5 0   1.0 0.0 0.0"; done >rows.txt
+"$bin/make_throwset" ts.tkb <rows.txt || fail "make_throwset"
+on_tty traj "$bin/throw-traj" -i ts.tkb -o tt.tkb || fail "throw-traj on a terminal: exit $?"
+check_bar throw-traj "release states" traj
+"$bin/throw-traj" -i ts.tkb -o tt2.tkb 2>"$tmp/traj.err" || fail "throw-traj (stderr to a file): exit $?"
+grep -aq 'ETA' "$tmp/traj.err" && fail "throw-traj drew a bar into a file"
+[ "$(wc -l <"$tmp/traj.err")" -eq 801 ] || fail "throw-traj stderr to a file: $(wc -l <"$tmp/traj.err") lines, want 800 rows + summary"
+
+# hedgehog-build (the first tool with the bar): binning, then the directions.
+on_tty hb "$bin/hedgehog-build" --dq 0.25 --threads 1 -o hb.tkb || fail "hedgehog-build on a terminal: exit $?"
+check_bar hedgehog-build "(binning|directions)" hb
 
 # -q on a terminal: no bar. stderr to a file: no bar (only the summary line).
 on_tty brtq "$bin/brt-gen" "${BRT[@]}" -q -o brt-q.tkb || fail "brt-gen -q: exit $?"

@@ -10,6 +10,7 @@
 
 #include "cli/cli.hpp"
 #include "throwkit/core/error.hpp"
+#include "throwkit/core/progress.hpp"
 #include "throwkit/core/value_error.hpp"
 #include "throwkit/io/atomic_file.hpp"
 #include "throwkit/io/sha256.hpp"
@@ -78,7 +79,7 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
 int body(int argc, char** argv) {
   enum { kRow = 1000, kQ, kDq, kStart, kCsv, kRate, kDelay, kNoCart, kSelect, kFormat };
   cli::RobotOptions robot_opts;
-  cli::OutputOptions std_opts("TRAJECTORY .tkb with every planned throw [none]", "no per-throw lines on stderr");
+  cli::OutputOptions std_opts("TRAJECTORY .tkb with every planned throw [none]", "no progress bar or per-throw lines on stderr");
   cli::OptionParser args("throw-traj",
                          {{"input", required_argument, 'i'}, {"row", required_argument, kRow},
                           {"q", required_argument, kQ}, {"dq", required_argument, kDq},
@@ -168,7 +169,11 @@ int body(int argc, char** argv) {
   const tj::Planner planner(throwkit::RevoluteChain::from_kdl(robot.chain()), tj::ArmLimits::from(robot, setup.profile), o);
   std::vector<tj::TrajectoryRecord> recs;
   long failed = 0;
+  // A bar with ETA on a terminal once a batch has taken a second; silent otherwise.
+  throwkit::Progress progress("throw-traj", !quiet && throwkit::stderr_is_terminal());
+  progress.start("release states", rows.size());
   for (const tj::ReleaseRow& r : rows) {
+    progress.add(1);
     tj::TrajectoryRecord rec;
     rec.row = r.row;
     rec.start = start;
@@ -182,12 +187,14 @@ int body(int argc, char** argv) {
       // every row: stop at once; a row of a file is reported and the batch goes on
       const auto* bad = dynamic_cast<const throwkit::ValueError*>(&e);
       if (input.empty() || (bad && bad->field() == "start")) throw;
+      progress.finish();  // the row's line, then the bar again
       std::fprintf(stderr, "throw-traj: row %ld: %s\n", r.row, e.what());
       ++failed;
       continue;
     }
     recs.push_back(rec);
   }
+  progress.finish();
   if (select) recs = tj::select_shortest_approach(recs);
   if (!quiet)
     for (const tj::TrajectoryRecord& r : recs) {
