@@ -103,8 +103,12 @@ cmp -s "$tmp/o/t.csv" "$tmp/table.csv" || fail "tk-dump -o content"
 
 # ---- tk-dump .npy: NumPy loads it with the stored dtype, shape and values ---------------------
 for a in table vec idx wide cube scalar empty; do
-  "$dump" "$tmp/h.tkb" "$a" --npy -o "$tmp/o/$a.npy" || fail "tk-dump --npy $a: exit $?"
+  "$dump" "$tmp/h.tkb" "$a" --npy --wide -o "$tmp/o/$a.npy" || fail "tk-dump --npy --wide $a: exit $?"
 done
+# --long (the default): a table with column names is a structured array, one record a row.
+"$dump" "$tmp/h.tkb" table --npy -o "$tmp/o/table-long.npy" || fail "tk-dump --npy table"
+"$dump" "$tmp/h.tkb" idx --npy -o "$tmp/o/idx-long.npy" || fail "tk-dump --npy idx"
+cmp -s "$tmp/o/idx-long.npy" "$tmp/o/idx.npy" || fail "tk-dump --npy of an array without names differs between --long and --wide"
 "$py" - "$tmp/o" <<'EOF' || fail "numpy check of .npy exports"
 import sys
 import numpy as np
@@ -126,6 +130,12 @@ for name, w in want.items():
     got = load(name)
     if got.dtype != w.dtype or got.shape != w.shape or not np.array_equal(got, w):
         sys.exit(f"{name}: got {got.dtype} {got.shape}, want {w.dtype} {w.shape}")
+t = load("table-long")
+if t.dtype.names != ("a", "b", "c") or t.shape != (n,):
+    sys.exit(f"table --long: got {t.dtype} {t.shape}")
+for j, c in enumerate("abc"):
+    if not np.array_equal(t[c], want["table"][:, j]):
+        sys.exit(f"table --long: field {c} differs")
 EOF
 "$dump" "$tmp/s.tkb" idx --npy -o - >"$tmp/o/stdout.npy" || fail "tk-dump --npy -o -"
 "$py" -c "import numpy as np,sys; a=np.load(sys.argv[1]); sys.exit(a.shape!=(5,2))" "$tmp/o/stdout.npy" ||

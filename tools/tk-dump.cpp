@@ -37,8 +37,9 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "JSON Lines: one object per row, keys as the CSV header; inf and nan are null.\n"
       "\n"
       "      --format F      csv, jsonl or npy [csv]; npy writes a NumPy .npy file (format 1.0,\n"
-      "                      little-endian, C order; needs -o): a gridded array in --long as a\n"
-      "                      structured array with the key and value columns as named fields\n"
+      "                      little-endian, C order; needs -o); in --long an array with column\n"
+      "                      names or key columns is a structured array of the rows, the\n"
+      "                      columns its named fields (--wide: the array as stored)\n"
       "      --csv           alias of --format csv\n"
       "      --npy           alias of --format npy\n"
       "      --long          gridded arrays one row per cell with key columns [default]\n"
@@ -98,7 +99,9 @@ int body(int argc, char** argv) {
   const tkb::Schema* schema = cli::schema_of_kind(f.kind());
   const tkb::ArraySpec* spec = schema ? schema->array(name) : nullptr;
   const tkb::ArrayRows rows = tkb::array_rows(f, a, layout, spec ? spec->axes : std::vector<tkb::AxisSpec>{});
-  if (npy && rows.keys.empty()) {
+  // .npy: named fields (a structured array) whenever there are names to keep, in --long.
+  const bool plain_npy = layout == tkb::ArrayLayout::wide || (rows.keys.empty() && a.columns.empty());
+  if (npy && plain_npy) {
     throwkit::npy::write(output, a.dtype, a.shape, f.payload(a));
   } else if (npy) {
     const tkb::Records rec = tkb::pack_records(f, rows);
