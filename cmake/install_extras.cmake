@@ -33,6 +33,13 @@ install(CODE "
 
 # Man pages from each tool's --help (scripts/man-from-help.sh), rebuilt whenever the tool is.
 get_property(THROWKIT_TOOLS GLOBAL PROPERTY THROWKIT_TOOLS)
+# The tools built, one a line (tests/install_tree.sh checks each one's installed files), and the
+# completion script that registers them all.
+string(REPLACE ";" "\n" tool_lines "${THROWKIT_TOOLS}")
+file(WRITE ${PROJECT_BINARY_DIR}/throwkit-tools.txt "${tool_lines}\n")
+string(REPLACE ";" " " THROWKIT_TOOL_NAMES "${THROWKIT_TOOLS}")
+configure_file(${PROJECT_SOURCE_DIR}/scripts/throwkit-completion.bash.in
+               ${PROJECT_BINARY_DIR}/bash-completion/throwkit @ONLY)
 set(THROWKIT_MAN_DIR ${PROJECT_BINARY_DIR}/man)
 set(man_pages "")
 foreach(tool IN LISTS THROWKIT_TOOLS)
@@ -43,7 +50,7 @@ foreach(tool IN LISTS THROWKIT_TOOLS)
     DEPENDS ${tool} ${PROJECT_SOURCE_DIR}/scripts/man-from-help.sh
     COMMENT "Man page ${tool}.1 from ${tool} --help")
   list(APPEND man_pages ${page})
-  install(FILES ${PROJECT_SOURCE_DIR}/scripts/throwkit-completion.bash
+  install(FILES ${PROJECT_BINARY_DIR}/bash-completion/throwkit
           DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME ${tool})
 endforeach()
 add_custom_target(man_pages ALL DEPENDS ${man_pages})

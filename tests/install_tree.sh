@@ -19,8 +19,8 @@ grep -qx 'THROWKIT_SANITIZE:BOOL=ON' "$build/CMakeCache.txt" && san=(-fsanitize=
 cmake --install "$build" --prefix "$p" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; echo "FAIL: cmake --install"; exit 1; }
 libdir=$(sed -n 's/^libdir=\${prefix}\///p' "$p"/lib*/pkgconfig/throwkit.pc 2>/dev/null)
 [ -n "$libdir" ] || { echo "FAIL: no throwkit.pc under $p/lib*/pkgconfig"; exit 1; }
-mapfile -t tools < <(sed -n 's/^throwkit_tool(\([a-z-]*\))$/\1/p' "$src/tools/CMakeLists.txt")
-[ ${#tools[@]} -ge 8 ] || fail "found only ${#tools[@]} tools in tools/CMakeLists.txt"
+mapfile -t tools <"$build/throwkit-tools.txt"   # every tool this build has (written by CMake)
+[ ${#tools[@]} -ge 8 ] || fail "found only ${#tools[@]} tools in $build/throwkit-tools.txt"
 
 # ---- the installed tree ----------------------------------------------------------------------
 for f in include/throwkit/io/tkb.hpp include/throwkit/core/version.hpp include/throwkit/hedgehog/hedgehog_file.hpp \
