@@ -126,6 +126,11 @@ set_tests_properties(cli_property PROPERTIES TIMEOUT 240)
 # Progress bars on a terminal only (a pseudo-terminal from `script`), one shared implementation.
 throwkit_cli_test(cli_progress cli_progress.sh)
 set_tests_properties(cli_progress PROPERTIES TIMEOUT 300)
+# The installed tree (issue 13): cmake --install into a temporary prefix, a downstream project
+# with find_package(throwkit) and with pkg-config, man pages, bash completion.
+add_test(NAME install_tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_tree.sh ${PROJECT_BINARY_DIR}
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_tree PROPERTIES TIMEOUT 400)
 # Every tool: the one exit-status rule (README "Exit status").
 throwkit_cli_test(cli_exit_status cli_exit_status.sh)
 
@@ -145,9 +150,3 @@ endif()
 # The library's area stack (docs/LIBRARY.md) and that the check can fail.
 add_test(NAME check_layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh)
 throwkit_cli_test(cli_hedgehog_query cli_hedgehog_query.sh)
-
-# The installed tree (issue 13): cmake --install into a temporary prefix, a downstream project
-# with find_package(throwkit) and with pkg-config, man pages, bash completion.
-add_test(NAME install_tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_tree.sh ${PROJECT_BINARY_DIR}
-         ${PROJECT_SOURCE_DIR})
-set_tests_properties(install_tree PROPERTIES TIMEOUT 400)
