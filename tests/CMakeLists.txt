@@ -24,6 +24,7 @@ throwkit_test(test_tkb_write test_tkb_write.cpp)
 throwkit_test(test_checksums test_checksums.cpp)
 throwkit_test(test_atomic_file test_atomic_file.cpp)
 throwkit_test(test_shared_pieces test_shared_pieces.cpp)
+throwkit_test(test_array_rows test_array_rows.cpp)
 # Test-only writer of sample .tkb files for the CLI and fuzz tests (output in bin/).
 add_executable(make_sample_tkb make_sample_tkb.cpp)
 target_link_libraries(make_sample_tkb PRIVATE throwkit throwkit_warnings)
@@ -53,10 +54,11 @@ if(THROWKIT_CLANGXX)
     set(fuzz_srcs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tkb_reader.cpp
         ${PROJECT_SOURCE_DIR}/lib/src/io/tkb.cpp ${PROJECT_SOURCE_DIR}/lib/src/io/crc32c.cpp
         ${PROJECT_SOURCE_DIR}/lib/src/io/atomic_file.cpp ${PROJECT_SOURCE_DIR}/lib/src/core/interrupt.cpp
-        ${PROJECT_SOURCE_DIR}/lib/src/core/parse_number.cpp)
+        ${PROJECT_SOURCE_DIR}/lib/src/core/parse_number.cpp ${PROJECT_SOURCE_DIR}/lib/src/core/format.cpp)
     set(fuzz_hdrs ${PROJECT_SOURCE_DIR}/lib/throwkit/io/tkb.hpp ${PROJECT_SOURCE_DIR}/lib/throwkit/io/crc32c.hpp
         ${PROJECT_SOURCE_DIR}/lib/throwkit/io/atomic_file.hpp ${PROJECT_SOURCE_DIR}/lib/throwkit/core/interrupt.hpp
-        ${PROJECT_SOURCE_DIR}/lib/throwkit/core/error.hpp ${PROJECT_SOURCE_DIR}/lib/throwkit/core/parse_number.hpp)
+        ${PROJECT_SOURCE_DIR}/lib/throwkit/core/error.hpp ${PROJECT_SOURCE_DIR}/lib/throwkit/core/parse_number.hpp
+        ${PROJECT_SOURCE_DIR}/lib/throwkit/core/format.hpp)
     add_custom_command(OUTPUT ${fuzz_out}
       COMMAND ${THROWKIT_CLANGXX} -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined
               -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}/lib "-I$<JOIN:${eigen_inc},;-I>"
@@ -124,6 +126,14 @@ set_tests_properties(cli_hardening PROPERTIES TIMEOUT 300)
 add_test(NAME cli_property COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_property.sh
          ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/share 60)
 set_tests_properties(cli_property PROPERTIES TIMEOUT 240)
+# Progress bars on a terminal only (a pseudo-terminal from `script`), one shared implementation.
+throwkit_cli_test(cli_progress cli_progress.sh)
+set_tests_properties(cli_progress PROPERTIES TIMEOUT 300)
+# The installed tree (issue 13): cmake --install into a temporary prefix, a downstream project
+# with find_package(throwkit) and with pkg-config, man pages, bash completion.
+add_test(NAME install_tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_tree.sh ${PROJECT_BINARY_DIR}
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_tree PROPERTIES TIMEOUT 400)
 # Every tool: the one exit-status rule (README "Exit status").
 throwkit_cli_test(cli_exit_status cli_exit_status.sh)
 
