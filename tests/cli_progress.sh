@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Progress with ETA (issue 13): on a terminal, every long run draws the shared bar on stderr
 # ("TOOL: PHASE [###...]  NN% ETA N s", redrawn with '\r', cleared at the end): brt-gen,
-# flip-solve grids, throw-traj batches, hedgehog-build (Progress::render: test_hedgehog_grid); with stderr
+# flip-solve grids, throw-traj and hedgehog-query batches, hedgehog-build (Progress::render: test_hedgehog_grid); with stderr
 # redirected to a file or with -q, nothing of it. The terminal is `script`'s pseudo-terminal.
 #   Usage: cli_progress.sh BIN_DIR SHARE_DIR
 set -u
@@ -51,6 +51,17 @@ grep -aq 'ETA' "$tmp/traj.err" && fail "throw-traj drew a bar into a file"
 # hedgehog-build (the first tool with the bar): binning, then the directions.
 on_tty hb "$bin/hedgehog-build" --dq 0.25 --threads 1 -o hb.tkb || fail "hedgehog-build on a terminal: exit $?"
 check_bar hedgehog-build "(binning|directions)" hb
+
+# hedgehog-query: a batch of targets against the drag BRT (each target a few ms); the rows are the
+# same with and without the bar.
+awk 'BEGIN { for (i = 0; i < 600; i++) printf "%.3f %.3f %.3f\n", 0.6 + (i % 20) * 0.05, -0.5 + int(i / 20) * 0.03, -0.3 }' >targets.txt
+on_tty hq "$bin/hedgehog-query" --hedgehog hb.tkb --brt brt.tkb --targets targets.txt -o hq.csv ||
+  fail "hedgehog-query on a terminal: exit $?"
+check_bar hedgehog-query targets hq
+"$bin/hedgehog-query" --hedgehog hb.tkb --brt brt.tkb --targets targets.txt -o hq2.csv 2>"$tmp/hq.err" ||
+  fail "hedgehog-query (stderr to a file): exit $?"
+grep -aq 'ETA' "$tmp/hq.err" && fail "hedgehog-query drew a bar into a file"
+cmp -s hq.csv hq2.csv || fail "hedgehog-query rows differ with and without the bar"
 
 # -q on a terminal: no bar. stderr to a file: no bar (only the summary line).
 on_tty brtq "$bin/brt-gen" "${BRT[@]}" -q -o brt-q.tkb || fail "brt-gen -q: exit $?"

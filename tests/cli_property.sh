@@ -32,7 +32,9 @@ check() {
     [ "$(wc -l <"$T/err")" -eq 1 ] || fail "stderr not one line: $line: $(head -c 300 "$T/err")"
     [ -z "$(ls -A "$T/w")" ] || fail "left $(ls -A "$T/w"): $line"
   fi
-  [ $st -eq 1 ] && [ -n "$(ls -A "$T/w")" ] && fail "no solution but wrote $(ls -A "$T/w"): $line"
+  # Exit 1 writes nothing, except for the tools whose rows say per input what was found
+  # (hedgehog-query: ROWS_ON_1=1).
+  [ $st -eq 1 ] && [ -z "${ROWS_ON_1:-}" ] && [ -n "$(ls -A "$T/w")" ] && fail "no solution but wrote $(ls -A "$T/w"): $line"
   return 0
 }
 
@@ -120,6 +122,7 @@ hq_good=("--match sorted" "--match vectorized" "--brt-bin tolerance" "--z-tol 0.
   "--stoppable" "--format jsonl" "--target 10,0,0" "--target 0.5,-0.5,-0.2")
 hq_bad=("--method nope" "--match x" "--tol 0" "--tol -1" "--margin -1" "--max-candidates 0" "--select x"
   "--z-tol 0" "--gamma-tol 0" "--format xml" "--target 1,2" "--raw --method mobile" "--brt-bin x")
+ROWS_ON_1=1  # its rows are written whether or not a target is reached
 for ((i = 0; i < CASES; ++i)); do
   args=(--hedgehog "$T/qh.tkb" --brt "$T/qb.tkb" --target 1,0.4,0 -q)
   for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${hq_good[@]}")"; args+=("${a[@]}"); done
@@ -132,6 +135,8 @@ for ((i = 0; i < CASES; ++i)); do
     5) check 4 hedgehog-query "${args[@]}" "$(pick -o --throwset)" "$T/nodir/q.out" ;;
   esac
 done
+
+ROWS_ON_1=
 
 # ---- throw-traj ----
 tt_good=("--rate 500" "--release-delay 0.02" "--no-cartesian-limit" "--select duration" "--robot fr3"

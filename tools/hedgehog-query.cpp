@@ -18,6 +18,7 @@
 #include "throwkit/hedgehog/hedgehog_file.hpp"
 #include "throwkit/io/atomic_file.hpp"
 #include "throwkit/io/row_writer.hpp"
+#include "throwkit/core/progress.hpp"
 #include "throwkit/io/sha256.hpp"
 #include "throwkit/query/target_list.hpp"
 #include "throwkit/query/throw_query.hpp"
@@ -260,6 +261,8 @@ int body(int argc, char** argv) {
   std::vector<q::TargetResult> results;
   std::vector<double> reached_us, all_us;
   results.reserve(inputs.size());
+  throwkit::Progress progress("hedgehog-query", !quiet && throwkit::stderr_is_terminal());
+  progress.start("targets", inputs.size());
   const auto batch0 = clock::now();
   for (const Input& in : inputs) {
     const auto t0 = clock::now();
@@ -277,12 +280,16 @@ int body(int argc, char** argv) {
     const double us = std::chrono::duration<double, std::micro>(clock::now() - t0).count();
     all_us.push_back(us);
     if (r.status == q::Status::ok || r.status == q::Status::raw) reached_us.push_back(us);
-    if (verbose && r.status != q::Status::ok && r.status != q::Status::raw && !r.reason.empty())
+    progress.add(1);
+    if (verbose && r.status != q::Status::ok && r.status != q::Status::raw && !r.reason.empty()) {
+      progress.finish();  // the line, then the bar again
       std::fprintf(stderr, "hedgehog-query: target %s,%s,%s: %s: %s\n", throwkit::format_double(in.target.x()).c_str(),
                    throwkit::format_double(in.target.y()).c_str(), throwkit::format_double(in.target.z()).c_str(),
                    q::status_name(r.status), r.reason.c_str());
+    }
     results.push_back(std::move(r));
   }
+  progress.finish();
   const double batch_us = std::chrono::duration<double, std::micro>(clock::now() - batch0).count();
 
   long reached = 0, invalid = 0;
