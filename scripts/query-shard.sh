@@ -21,19 +21,9 @@ BIN=${BIN:-$root/build/bin}
 die() { echo "query-shard.sh: $*" >&2; exit 2; }
 
 if [ "${1:-}" = --merge ]; then
-  [ $# -ge 3 ] || die "--merge OUT.csv S1.csv ... (at least one shard)"
-  out=$2; shift 2
-  tmp="$out.tmp.$$"
-  trap 'rm -f "$tmp"' EXIT
-  [ -r "$1" ] || die "cannot read shard $1"
-  header=$(head -n 1 "$1")
-  for f in "$@"; do
-    [ -r "$f" ] || die "cannot read shard $f"
-    [ "$(head -n 1 "$f")" = "$header" ] || die "$f: header differs from $1's"
-  done
-  { echo "$header"; for f in "$@"; do tail -n +2 "$f"; done; } >"$tmp"
-  mv "$tmp" "$out"
-  trap - EXIT
+  shift
+  . "$here/merge-row-shards.sh"
+  merge_row_shards "$@"
   exit 0
 fi
 
