@@ -52,9 +52,16 @@ grep -aq 'ETA' "$tmp/traj.err" && fail "throw-traj drew a bar into a file"
 on_tty hb "$bin/hedgehog-build" --dq 0.25 --threads 1 -o hb.tkb || fail "hedgehog-build on a terminal: exit $?"
 check_bar hedgehog-build "(binning|directions)" hb
 
-# hedgehog-query: a batch of targets against the drag BRT (each target a few ms); the rows are the
-# same with and without the bar.
-awk 'BEGIN { for (i = 0; i < 600; i++) printf "%.3f %.3f %.3f\n", 0.6 + (i % 20) * 0.05, -0.5 + int(i / 20) * 0.03, -0.3 }' >targets.txt
+# hedgehog-query: a batch of targets against the drag BRT (each target a few ms in Release, far
+# more under the sanitizers); the rows are the same with and without the bar. The batch is sized
+# from a timed 20-target run so that it lasts about 2.5 s (over the bar's 1 s delay) on any build.
+targets() { awk -v n="$1" 'BEGIN { for (i = 0; i < n; i++) printf "%.3f %.3f %.3f\n", 0.6 + (i % 20) * 0.05, -0.5 + int(i / 20) * 0.03, -0.3 }'; }
+targets 20 >probe.txt
+t0=$(date +%s%N)
+"$bin/hedgehog-query" --hedgehog hb.tkb --brt brt.tkb --targets probe.txt -q -o probe.csv || fail "hedgehog-query probe: exit $?"
+ms_per_target=$(( ($(date +%s%N) - t0) / 20000000 + 1 ))
+n=$(( 2500 / ms_per_target )); [ $n -lt 20 ] && n=20; [ $n -gt 600 ] && n=600
+targets $n >targets.txt
 on_tty hq "$bin/hedgehog-query" --hedgehog hb.tkb --brt brt.tkb --targets targets.txt -o hq.csv ||
   fail "hedgehog-query on a terminal: exit $?"
 check_bar hedgehog-query targets hq
