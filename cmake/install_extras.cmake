@@ -61,5 +61,6 @@ install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 install(FILES scripts/data.mk DESTINATION ${CMAKE_INSTALL_DATADIR}/throwkit/scripts)
 # The plot scripts take their inputs (and BIN, where they call a tool) as arguments or variables.
 install(PROGRAMS scripts/plot_bottle_fig46.sh scripts/plot_flip_grid.sh scripts/plot_hedgehog.sh
-                 scripts/plot_query.sh scripts/plot_trajectory.sh
+                 scripts/plot_query.sh scripts/plot_sim.sh scripts/plot_trajectory.sh
         DESTINATION ${CMAKE_INSTALL_DATADIR}/throwkit/scripts)
+install(FILES scripts/plot_common.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/throwkit/scripts)  # sourced by them

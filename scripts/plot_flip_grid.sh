@@ -5,28 +5,33 @@
 #   scripts/plot_flip_grid.sh FLIPS.csv OUT.png [A B C]     (joints, 1-based; default 2 4 6)
 # FLIPS.csv is flip-solve's CSV, e.g.
 #   flip-solve --grid 2,4,6 --grid-step 0.1 --base-q 0,0,0,0,0,0,0.785398 --no-cartesian-limit > flips.csv
+# Exit 2 bad command line, 3 bad or unreadable input (or joints that were not swept), 4 gnuplot
+# missing or failed.
 set -euo pipefail
-if [ $# -lt 2 ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
-  sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
-  [ $# -ge 2 ] || exit 2
-  exit 0
-fi
+. "$(dirname "$0")/plot_common.sh"
+plot_usage 2 "$@"
 csv=$1
 png=$2
 a=${3:-2}
 b=${4:-4}
 c=${5:-6}
-[ -r "$csv" ] || { echo "plot_flip_grid.sh: $csv: cannot read" >&2; exit 3; }
-command -v gnuplot >/dev/null || { echo "plot_flip_grid.sh: gnuplot not found" >&2; exit 3; }
-head -1 "$csv" | grep -q '^q1,' || { echo "plot_flip_grid.sh: $csv: not flip-solve CSV" >&2; exit 3; }
+for j in "$a" "$b" "$c"; do [[ $j =~ ^[1-7]$ ]] || plot_die 2 "joint '$j': give joint numbers 1 to 7"; done
+plot_png "$png"
+plot_need_gnuplot
+[ -r "$csv" ] || plot_die 3 "$csv: cannot read"
+head -1 "$csv" | grep -q '^q1,' || plot_die 3 "$csv: not a flip-solve CSV"
+[ "$(wc -l <"$csv")" -gt 1 ] || plot_die 3 "$csv: no flips to plot"
+# A joint the grid did not sweep has one value: its axis would be a flat, empty plot.
+for j in "$a" "$b" "$c"; do
+  n=$(awk -F, -v j="$j" 'NR > 1 { v[$j] = 1 } END { print length(v) }' "$csv")
+  [ "$n" -gt 1 ] || plot_die 3 "$csv: joint $j was not swept (one value): give the swept joints as A B C"
+done
 # flight_time is the column named so in the header.
 ft=$(head -1 "$csv" | tr ',' '\n' | grep -n '^flight_time$' | cut -d: -f1)
 rows=$(($(wc -l <"$csv") - 1))
-tmp="$png.tmp.$$"
-trap 'rm -f "$tmp"' EXIT
-gnuplot <<GP
+cat >"$PLOT_TMP/plot.gp" <<GP
 set terminal pngcairo size 1400,600 font ",11" noenhanced
-set output "$tmp"
+set output "$PLOT_TMP/out.png"
 set datafile separator ","
 set key off
 set multiplot layout 1,2 title "flip-solve: $rows feasible flips ($(basename "$csv"))"
@@ -39,6 +44,5 @@ set cblabel "q$a [rad]"
 plot "$csv" every ::1 using $b:$c:$a with points pt 7 ps 0.8 palette
 unset multiplot
 GP
-mv "$tmp" "$png"
-trap - EXIT
-echo "plot_flip_grid.sh: wrote $png ($rows flips)" >&2
+plot_render "$PLOT_TMP/plot.gp" "$png"
+echo "$PLOT_ME: wrote $png ($rows flips)" >&2

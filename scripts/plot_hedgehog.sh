@@ -10,28 +10,23 @@
 # VIEW=ROT_X,ROT_Z of the 3-D panels [72,300: from behind the robot, looking outward].
 # Exit 2 bad command line, 3 bad or unreadable file, 4 gnuplot failed.
 set -euo pipefail
-me=plot_hedgehog.sh
-if [ $# -lt 2 ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
-  sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
-  [ $# -ge 1 ] && { [ "$1" = "-h" ] || [ "$1" = "--help" ]; } && exit 0
-  exit 2
-fi
+. "$(dirname "$0")/plot_common.sh"
+plot_usage 2 "$@"
+me=$PLOT_ME
 file=$1
 png=$2
 shift 2
 BIN=${BIN:-build/bin}
 PANELS=${PANELS:-both}
 VIEW=${VIEW:-72,300}
-die() { echo "$me: $2" >&2; exit "$1"; }
+die() { plot_die "$@"; }
 case $PANELS in both|rods|map) ;; *) die 2 "PANELS must be both, rods or map (got '$PANELS')" ;; esac
 [[ $VIEW =~ ^[0-9.]+,[0-9.]+$ ]] || die 2 "VIEW must be ROT_X,ROT_Z in degrees (got '$VIEW')"
 for t in tk-info tk-dump; do [ -x "$BIN/$t" ] || die 2 "$BIN/$t: not found (set BIN)"; done
-command -v gnuplot >/dev/null || die 4 "gnuplot not found"
+plot_png "$png"
+plot_need_gnuplot
 [ -r "$file" ] || die 3 "$file: cannot read"
-case $png in *.png) ;; *) die 2 "$png: output must end in .png" ;; esac
-
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/plot_hedgehog.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
+tmp=$PLOT_TMP
 
 # Header: kind and shapes. tk-info's own one-line error is passed on.
 if ! "$BIN/tk-info" "$file" >"$tmp/info" 2>"$tmp/err"; then
@@ -226,8 +221,5 @@ GP
   echo 'unset multiplot'
 } >"$tmp/plot.gp"
 
-if ! gnuplot "$tmp/plot.gp" 2>"$tmp/gperr"; then
-  die 4 "gnuplot failed: $(grep -v '^\s*$' "$tmp/gperr" | tail -1)"
-fi
-mv "$tmp/out.png" "$png"
+plot_render "$tmp/plot.gp" "$png"
 echo "$me: wrote $png ($ncell cells, $kind kind, vmax up to $vtop m/s)" >&2

@@ -8,23 +8,18 @@
 #   scripts/plot_query.sh BENCH_DIR [OUT_DIR]      (OUT_DIR defaults to BENCH_DIR)
 # Exit 2 bad command line, 3 missing or unreadable bench files, 4 gnuplot failed.
 set -euo pipefail
-me=plot_query.sh
-if [ $# -lt 1 ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
-  sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
-  [ $# -ge 1 ] && exit 0
-  exit 2
-fi
+. "$(dirname "$0")/plot_common.sh"
+plot_usage 1 "$@"
 dir=$1
 out=${2:-$1}
-die() { echo "$me: $2" >&2; exit "$1"; }
-command -v gnuplot >/dev/null || die 4 "gnuplot not found"
+die() { plot_die "$@"; }
+[ -d "$out" ] && [ -w "$out" ] || die 2 "$out: not a writable folder"
+plot_need_gnuplot
 exp="$dir/expanded__uncapped.csv"
 dir_csv="$dir/direct__mobile_hedgehog___uncapped.csv"
 times="$dir/matchers.tsv"
 for f in "$exp" "$dir_csv" "$times"; do [ -r "$f" ] || die 3 "$f: cannot read (run scripts/bench_query.sh BIN $dir first)"; done
-[ -d "$out" ] && [ -w "$out" ] || die 2 "$out: not a writable folder"
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/plot_query.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
+tmp=$PLOT_TMP
 
 # Heights reached per (x, y): count the ok rows of each column of targets.
 reach() {
@@ -36,9 +31,9 @@ reach "$exp" "$tmp/expanded.dat"
 nd=$(awk -F, 'NR > 1 && $4 == "ok"' "$dir_csv" | wc -l)
 ne=$(awk -F, 'NR > 1 && $4 == "ok"' "$exp" | wc -l)
 
-gnuplot <<GP || die 4 "gnuplot failed"
+cat >"$tmp/reach.gp" <<GP
 set terminal pngcairo size 1200,560 font ",11"
-set output "$out/query_reach.png"
+set output "$tmp/out.png"
 set multiplot layout 1,2 title "Box heights reached (of 11, z = -2 ... 1 m) per box position, every throw verified"
 set view map
 set size ratio -1
@@ -52,10 +47,11 @@ set title "expanded (report 2.2): $ne targets"
 plot "$tmp/expanded.dat" using 1:2:3 with image notitle
 unset multiplot
 GP
+plot_render "$tmp/reach.gp" "$out/query_reach.png"
 
-gnuplot <<GP || die 4 "gnuplot failed"
+cat >"$tmp/matchers.gp" <<GP
 set terminal pngcairo size 900,500 font ",11"
-set output "$out/query_matchers.png"
+set output "$tmp/out.png"
 set title "hedgehog-query on 4,851 targets (uncapped default hedgehog): time per target"
 set style data histograms
 set style fill solid 0.8 border -1
@@ -66,4 +62,5 @@ set grid ytics
 set xtics nomirror
 plot "$times" using 2:xtic(1) notitle lc rgb "#3182bd", "" using 0:2:(sprintf("%.0f", \$2)) with labels offset 0,1 notitle
 GP
-echo "$me: wrote $out/query_reach.png and $out/query_matchers.png" >&2
+plot_render "$tmp/matchers.gp" "$out/query_matchers.png"
+echo "$PLOT_ME: wrote $out/query_reach.png and $out/query_matchers.png" >&2

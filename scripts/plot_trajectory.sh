@@ -6,27 +6,26 @@
 # THROW is the CSV's `throw` value (default: the first); URDF and LIMITS default to the shipped
 # Panda (share/robots/panda.urdf, panda.limits). TRAJ.csv is throw-traj's CSV, e.g.
 #   throw-traj --q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0 --release-delay 0.03 --csv traj.csv
+# Exit 2 bad command line, 3 bad or unreadable input, 4 gnuplot missing or failed.
 set -euo pipefail
-if [ $# -lt 2 ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
-  sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
-  [ $# -ge 2 ] || exit 2
-  exit 0
-fi
+. "$(dirname "$0")/plot_common.sh"
+plot_usage 2 "$@"
 csv=$1
 png=$2
 here=$(cd "$(dirname "$0")/.." && pwd)
 urdf=${4:-$here/share/robots/panda.urdf}
 limits=${5:-$here/share/robots/panda.limits}
-[ -r "$csv" ] || { echo "plot_trajectory.sh: $csv: cannot read" >&2; exit 3; }
-command -v gnuplot >/dev/null || { echo "plot_trajectory.sh: gnuplot not found" >&2; exit 3; }
-head -1 "$csv" | grep -q '^throw,t,q1,' || { echo "plot_trajectory.sh: $csv: not throw-traj CSV" >&2; exit 3; }
+plot_png "$png"
+plot_need_gnuplot
+for f in "$csv" "$urdf" "$limits"; do [ -r "$f" ] || plot_die 3 "$f: cannot read"; done
+head -1 "$csv" | grep -q '^throw,t,q1,' || plot_die 3 "$csv: not a throw-traj CSV"
 throw=${3:-$(sed -n 2p "$csv" | cut -d, -f1)}
 # joint limits: the first 7 <limit> of the URDF (the arm joints, in chain order) and the profile
 lims=$(grep -o '<limit [^>]*>' "$urdf" | head -7 | sed -E 's/.*lower="([^"]+)".*upper="([^"]+)".*velocity="([^"]+)".*/\1 \2 \3/')
 acc=$(grep '^joint_acceleration_max' "$limits" | sed 's/.*=//; s/#.*//; s/,/ /g')
-tmp="$png.tmp.$$"
-data="$png.data.$$"
-trap 'rm -f "$tmp" "$data"' EXIT
+[ "$(echo "$lims" | wc -l)" -eq 7 ] && [ "$(echo $acc | wc -w)" -eq 7 ] ||
+  plot_die 3 "$urdf, $limits: need 7 joint limits and 7 accelerations"
+data=$PLOT_TMP/data
 # normalised columns: t, q~1..7, dq~1..7, ddq~1..7, gripper, release flag
 awk -F, -v th="$throw" -v lims="$lims" -v acc="$acc" '
   BEGIN { n = split(lims, L, /[ \n]+/); for (i = 1; i <= 7; i++) { lo[i] = L[3*i-2]; hi[i] = L[3*i-1]; v[i] = L[3*i] }
@@ -38,12 +37,12 @@ awk -F, -v th="$throw" -v lims="$lims" -v acc="$acc" '
     for (i = 1; i <= 7; i++) printf " %.9g", $(16 + i) / a[i]
     printf " %s %d\n", $24, $25 == "release"
   }' "$csv" >"$data"
-[ -s "$data" ] || { echo "plot_trajectory.sh: $csv: no rows of throw $throw" >&2; exit 3; }
+[ -s "$data" ] || plot_die 3 "$csv: no rows of throw $throw"
 t_rel=$(awk '$24 == 1 { print $1; exit }' "$data")
 t_grip=$(awk '$23 == 1 { print $1; exit }' "$data")
-gnuplot <<GP
+cat >"$PLOT_TMP/plot.gp" <<GP
 set terminal pngcairo size 1200,1000 font ",11" noenhanced
-set output "$tmp"
+set output "$PLOT_TMP/out.png"
 set multiplot layout 3,1 title "throw-traj: throw $throw of $(basename "$csv") (each quantity / its limit; limits at +-1)"
 set key outside right
 set grid
@@ -62,4 +61,5 @@ set xlabel "t [s]"
 plot for [i=1:7] "$data" using 1:(column(15 + i)) with lines lw 2 title sprintf("ddq%d", i), @lim
 unset multiplot
 GP
-mv "$tmp" "$png"
+plot_render "$PLOT_TMP/plot.gp" "$png"
+echo "$PLOT_ME: wrote $png (throw $throw)" >&2

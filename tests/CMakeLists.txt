@@ -126,6 +126,9 @@ set_tests_properties(cli_hardening PROPERTIES TIMEOUT 300)
 add_test(NAME cli_property COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_property.sh
          ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/share 60)
 set_tests_properties(cli_property PROPERTIES TIMEOUT 240)
+# The plot scripts: usage, output and input checks, and a real PNG from each (needs gnuplot).
+add_test(NAME cli_plot_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_plot_scripts.sh
+         ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/share ${PROJECT_SOURCE_DIR}/scripts)
 # Progress bars on a terminal only (a pseudo-terminal from `script`), one shared implementation.
 throwkit_cli_test(cli_progress cli_progress.sh)
 set_tests_properties(cli_progress PROPERTIES TIMEOUT 300)

@@ -78,6 +78,32 @@ script -qec "$BIN/brt-gen -o - --land-vr 0.2:0.5:1.95 -q" "$T/tty" >"$T/out" 2>&
 [ $st -eq 0 ] || fail "tk-dump | head: exit $st"
 [ ! -s "$T/err" ] || fail "tk-dump | head: stderr '$(cat "$T/err")'"
 
+# No tool writes over one of its inputs or puts two outputs into one file; the input is intact.
+W=$T/in; mkdir -p "$W"
+"$BIN/hedgehog-build" --dq 0.6 --d 0:0.2:1.2 --z 0:0.2:1.2 -q -o "$W/hh.tkb" 2>"$T/err" || fail "tiny hedgehog: $(cat "$T/err")"
+echo "1 0.4 0" >"$W/t.txt"
+"$BIN/hedgehog-query" --hedgehog "$W/hh.tkb" --brt "$T/b.tkb" --targets "$W/t.txt" -q -o /dev/null --throwset "$W/ts.tkb" ||
+  fail "tiny throwset: exit $?"
+"$BIN/throw-traj" --q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0 -q -o "$W/tr.tkb" 2>"$T/err" || fail "tiny trajectory: $(cat "$T/err")"
+cp "$W/t.txt" "$W/t0.txt"; cp "$W/hh.tkb" "$W/hh0.tkb"; cp "$W/ts.tkb" "$W/ts0.tkb"; cp "$W/tr.tkb" "$W/tr0.tkb"
+HQ=(hedgehog-query --hedgehog "$W/hh.tkb" --brt "$T/b.tkb" --targets "$W/t.txt")
+expect 2 "hedgehog-query: -o: '.*t.txt' is the --targets input '.*t.txt': refusing to overwrite an input" "${HQ[@]}" -o "$W/t.txt"
+expect 2 "hedgehog-query: --throwset: '.*hh.tkb' is the --hedgehog input" "${HQ[@]}" --throwset "$W/hh.tkb"
+expect 2 "hedgehog-query: -o and --throwset both write to 'x.tkb'" "${HQ[@]}" -o x.tkb --throwset ./x.tkb
+expect 2 "throw-traj: -o: '.*ts.tkb' is the -i input" throw-traj -i "$W/ts.tkb" -o "$W/ts.tkb"
+expect 2 "throw-traj: --samples: '.*ts.tkb' is the -i input" throw-traj -i "$W/ts.tkb" --samples "$W/ts.tkb"
+expect 2 "throw-sim: -o: '.*tr.tkb' is the -i input" throw-sim -i "$W/tr.tkb" -o "$W/tr.tkb"
+expect 2 "throw-sim: -o and --trace both write to 'a.csv'" throw-sim -i "$W/tr.tkb" -o a.csv --trace a.csv
+expect 2 "hedgehog-build: -o: '.*hh.tkb' is the --merge input" hedgehog-build --merge -o "$W/hh.tkb" "$W/hh.tkb"
+expect 2 "hedgehog-build: -o: '.*panda.limits' is the --limits input" hedgehog-build -o "$THROWKIT_SHARE/robots/panda.limits"
+expect 2 "flip-solve: -o: '.*panda.urdf' is the --robot input" flip-solve --q $Q -o "$THROWKIT_SHARE/robots/panda.urdf"
+expect 2 "bottle-sim: --trajectory and -o both write to 'b.csv'" bottle-sim --t-end 0.1 --trajectory b.csv -o b.csv
+for f in t hh ts tr; do cmp -s "$W/$f".* "$W/${f}0".* || fail "an input was changed: $f"; done
+# A dangling link as -o: its target is created and the link stays.
+rm -rf "$T/w"; mkdir "$T/w"; ln -s made.tkb "$T/w/link.tkb"
+"$BIN/brt-gen" -o "$T/w/link.tkb" --land-vr 0.2:0.5:1.95 -q 2>"$T/err" || fail "brt-gen through a dangling link: $(cat "$T/err")"
+[ -L "$T/w/link.tkb" ] && [ -s "$T/w/made.tkb" ] || fail "brt-gen replaced a dangling link instead of creating its target"
+
 # ---- 4. every fatal signal removes the temp file -------------------------------------------------
 # Job control on: without it, bash starts background jobs with INT and QUIT ignored.
 set -m

@@ -47,6 +47,29 @@ TEST(AtomicFile, SymlinkTargetIsReplacedAndTheLinkStays) {
   std::system(("rm -rf " + dir).c_str());
 }
 
+TEST(AtomicFile, DanglingSymlinkCreatesItsTargetAndStaysALink) {
+  const std::string dir = temp_dir(), link = dir + "/link.txt";
+  ASSERT_EQ(::mkdir((dir + "/sub").c_str(), 0700), 0);
+  ASSERT_EQ(::symlink("sub/../sub/new.txt", link.c_str()), 0);  // relative: to the link's folder
+  write_text(link, "created");
+  struct stat st;
+  ASSERT_EQ(::lstat(link.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode));
+  EXPECT_EQ(read_text(dir + "/sub/new.txt"), "created");
+  std::system(("rm -rf " + dir).c_str());
+}
+
+TEST(AtomicFile, SymlinkIntoAMissingFolderIsRefusedAndStays) {
+  const std::string dir = temp_dir(), link = dir + "/link.txt";
+  ASSERT_EQ(::symlink((dir + "/missing/x.txt").c_str(), link.c_str()), 0);
+  EXPECT_THROW(throwkit::require_writable_folder(link), throwkit::Error);
+  EXPECT_THROW(write_text(link, "x"), throwkit::Error);
+  struct stat st;
+  ASSERT_EQ(::lstat(link.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode));
+  std::system(("rm -rf " + dir).c_str());
+}
+
 TEST(AtomicFile, CharacterDeviceIsWrittenInPlace) {
   write_text("/dev/null", "discarded");
   struct stat st;

@@ -180,7 +180,7 @@ int body(int argc, char** argv) {
     throw usage_error("--upright-tol: tilt tolerance must be in [0, 180deg], got " + format_double(upright_tol) + " rad");
 
   // Refuse unwritable outputs before simulating (exit 4, as every tool).
-  cli::require_distinct_outputs({{"--trajectory", trajectory}, {"-o", output}});
+  cli::check_outputs({{"--trajectory", trajectory}, {"-o", output}}, {});
   if (!trajectory.empty()) require_writable_folder(trajectory);
   if (output != "-") require_writable_folder(output);
   const BottleSimResult r =

@@ -224,6 +224,8 @@ int body(int argc, char** argv) {
     if (!path->empty()) require_writable_folder(*path);
   const RobotSetup loaded = robot_opts.load();
   const RobotModel& robot = loaded.robot;
+  cli::check_outputs({{"--flipset", flipset}, {"-o", output}},
+                     {{"--robot", robot.urdf_path()}, {"--limits", loaded.limits_path}});
   const LimitsProfile& prof = loaded.profile;
   const int n = robot.dof();
   o.cart_speed_max = cart_v ? *cart_v : prof.cart_speed_max;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "throwkit/io/atomic_file.hpp"
+#include "cli/streams.hpp"
 #include "cli/cli.hpp"
 #include "throwkit/core/error.hpp"
 #include "throwkit/hedgehog/hedgehog_build.hpp"
@@ -185,6 +186,9 @@ int body(int argc, char** argv) {
   if (merge) {
     std::vector<std::string> inputs(argv + optind, argv + argc);
     if (inputs.empty()) throw usage_error("--merge: give the shard files to merge");
+    std::vector<cli::NamedPath> shards;
+    for (const std::string& f : inputs) shards.emplace_back("--merge", f);
+    cli::check_outputs({{"-o", out}}, shards);
     HedgehogFile merged = merge_hedgehog_files(inputs);
     merged.meta.emplace_back("command", command);
     write_hedgehog(out, merged.hedgehog, merged.meta, merged.joint_names);
@@ -195,6 +199,7 @@ int body(int argc, char** argv) {
 
   const RobotSetup loaded = robot_opts.load();
   const RobotModel& robot = loaded.robot;
+  cli::check_outputs({{"-o", out}}, {{"--robot", robot.urdf_path()}, {"--limits", loaded.limits_path}});
 
   const HedgehogSetup setup = prepare_hedgehog(robot, loaded.profile.cart_speed_max, opt);
   if (setup.memory_estimate > max_memory)

@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "cli/streams.hpp"
 #include "cli/cli.hpp"
 #include "throwkit/brt/brt_file.hpp"
 #include "throwkit/core/error.hpp"
@@ -213,6 +214,7 @@ int body(int argc, char** argv) {
   throwkit::require_writable_folder(output);
   if (!throwset.empty()) {
     if (throwset == "-" && output == "-") throw usage_error("--throwset -: standard output already carries the rows (use -o FILE)");
+    cli::refuse_binary_to_terminal("--throwset", throwset, "a THROWSET .tkb file");
     throwkit::require_writable_folder(throwset);
   }
 
@@ -223,6 +225,8 @@ int body(int argc, char** argv) {
   if (chain.base.empty()) chain.base = meta_or(hh.meta, "base", "");
   if (chain.tip.empty()) chain.tip = meta_or(hh.meta, "tip", "");
   const throwkit::RobotSetup rs = chain.load();
+  cli::check_outputs({{"-o", output}, {"--throwset", throwset}}, {{"--hedgehog", hh_path}, {"--brt", brt_path},
+                     {"--targets", targets_path}, {"--robot", rs.robot.urdf_path()}, {"--limits", rs.limits_path}});
   for (const auto& [key, mine, path] : {std::tuple<std::string, std::string, std::string>{"robot_sha256", rs.robot.urdf_sha256(), rs.robot.urdf_path()},
                                         {"limits_sha256", throwkit::sha256_file_hex(rs.limits_path), rs.limits_path}}) {
     const std::string theirs = meta_or(hh.meta, key, "");

@@ -167,9 +167,6 @@ int body(int argc, char** argv) {
   cli::no_more_arguments(argc, argv);
   if (input.empty()) throw usage_error("give the trajectory file with -i FILE (see --help)");
   const std::string& output = std_opts.output;
-  cli::require_distinct_outputs({{"-o", output}, {"--trace", trace}});
-  cli::refuse_overwriting_input("-o", output, input);
-  if (!trace.empty()) cli::refuse_overwriting_input("--trace", trace, input);
   throwkit::require_writable_folder(output);
   if (!trace.empty()) throwkit::require_writable_folder(trace);
   const bool tkb_out = output.size() > 4 && output.compare(output.size() - 4, 4, ".tkb") == 0;
@@ -179,6 +176,8 @@ int body(int argc, char** argv) {
 
   const throwkit::RobotSetup setup = robot_opts.load();
   const throwkit::RobotModel& robot = setup.robot;
+  cli::check_outputs({{"-o", output}, {"--trace", trace}},
+                     {{"-i", input}, {"--robot", robot.urdf_path()}, {"--limits", setup.limits_path}});
   tj::TrajectoryFile file = tj::read_trajectory_file(input);
   if (only >= 0) {
     if (only >= static_cast<long>(file.records.size()))

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/streams.hpp"
 #include "cli/cli.hpp"
 #include "throwkit/core/error.hpp"
 #include "throwkit/core/progress.hpp"
@@ -141,6 +142,9 @@ int body(int argc, char** argv) {
 
   const throwkit::RobotSetup setup = robot_opts.load();
   const throwkit::RobotModel& robot = setup.robot;
+  cli::check_outputs({{"-o", output}, {"--samples", csv}},
+                     {{"-i", input}, {"--robot", robot.urdf_path()}, {"--limits", setup.limits_path}});
+  cli::refuse_binary_to_terminal("-o", output, "a TRAJECTORY .tkb file");
   const int n = robot.dof();
   Eigen::VectorXd start(n);
   if (starttext.empty()) {

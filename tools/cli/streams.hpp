@@ -19,4 +19,13 @@ void refuse_binary_to_terminal(const std::string& flag, const std::string& path,
 //! Throws usage_error when the output `path` is the same file (device and inode) as `input`.
 void refuse_overwriting_input(const std::string& flag, const std::string& path, const std::string& input);
 
+//! A file a run names on its command line: the flag that gave it and its path ("-" = standard
+//! stream, "" = not given).
+using NamedPath = std::pair<std::string, std::string>;
+
+//! Every rule on a run's files at once, before anything is written: no two outputs on standard
+//! output or on one file (the same path, or the same device and inode), and no output over one
+//! of the inputs. Throws usage_error (exit 2) naming both flags.
+void check_outputs(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs);
+
 }  // namespace throwkit::cli

@@ -112,10 +112,13 @@ struct Destination {
 Destination destination(const std::string& path) {
   Destination d{path, false};
   struct stat st;
-  if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
+  // Follow the chain of links by hand: weakly_canonical would stop at a dangling link, and the
+  // rename would then replace the link itself. A link's relative target is relative to its folder.
+  for (int hops = 0; hops < 40 && ::lstat(d.path.c_str(), &st) == 0 && S_ISLNK(st.st_mode); ++hops) {
     std::error_code ec;
-    const auto target = std::filesystem::weakly_canonical(path, ec);
-    if (!ec) d.path = target.string();
+    const std::filesystem::path link(d.path), target = std::filesystem::read_symlink(link, ec);
+    if (ec) break;
+    d.path = (target.is_absolute() ? target : link.parent_path() / target).lexically_normal().string();
   }
   if (::stat(d.path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) throw internal_error(path + ": is a folder, not a file");
