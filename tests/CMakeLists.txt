@@ -121,11 +121,16 @@ throwkit_cli_test(cli_throw_sim cli_throw_sim.sh)
 throwkit_cli_test(cli_common cli_common.sh)
 throwkit_cli_test(cli_hardening cli_hardening.sh)
 set_tests_properties(cli_hardening PROPERTIES TIMEOUT 300)
-# 60 cases per tool in the suite (200 take ~110 s alone, over 240 s beside the other tests on
-# 2 shared cores); run `bash tests/cli_property.sh build/bin share 200` for the issue's 200.
+# 200 cases per tool (97 s alone on 2 cores); under the sanitizers, which run each tool several
+# times slower, 60 (the same generator and seed, fewer cases).
+if(THROWKIT_SANITIZE)
+  set(property_cases 60)
+else()
+  set(property_cases 200)
+endif()
 add_test(NAME cli_property COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_property.sh
-         ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/share 60)
-set_tests_properties(cli_property PROPERTIES TIMEOUT 240)
+         ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/share ${property_cases})
+set_tests_properties(cli_property PROPERTIES TIMEOUT 400)
 # The plot scripts: usage, output and input checks, and a real PNG from each (needs gnuplot).
 add_test(NAME cli_plot_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_plot_scripts.sh
          ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/share ${PROJECT_SOURCE_DIR}/scripts)

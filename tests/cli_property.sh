@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Property test (issue 8): seeded random command lines per tool (bottle-sim, brt-gen, flip-solve,
-# hedgehog-build, hedgehog-query, throw-traj, tk-info/tk-dump), valid and invalid values
+# hedgehog-build, hedgehog-query, throw-traj, throw-sim, tk-info/tk-dump), valid and invalid values
 # mixed, small grids so valid runs stay short. Each run is capped at 10 s. Asserts: no crash,
 # no hang, a status in 0..4 and the one of the generated mistake, one stderr line for a
 # non-zero status, no file left behind on failure.
@@ -18,23 +18,30 @@ ulimit -c 0
 Q=0,-1.7628,0,-0.6718,0,3.5825,0.785398
 pick() { local a=("$@"); echo "${a[$((RANDOM % ${#a[@]}))]}"; }
 
-# check WANT TOOL ARGS...: WANT is a status or a set like "0|1".
+# check WANT TOOL ARGS...: WANT is a status or a set like "0|1". (Builtins where they do: the
+# test runs some 1,600 tools, and forks are most of its time.)
+shopt -s nullglob dotglob
+mkdir "$T/w"
 check() {
   local want=$1 tool=$2; shift 2
-  rm -rf "$T/w"; mkdir "$T/w"
-  (cd "$T/w" && timeout 10 "$BIN/$tool" "$@" >"$T/out" 2>"$T/err")
+  local left=("$T/w"/*)
+  [ ${#left[@]} -eq 0 ] || { rm -rf "$T/w"; mkdir "$T/w"; }
+  (cd "$T/w" && exec timeout 10 "$BIN/$tool" "$@" >"$T/out" 2>"$T/err")
   local st=$?
   local line="$tool $*"
   if [ $st -eq 124 ]; then fail "hang (10 s): $line"; return; fi
   if [ $st -gt 4 ]; then fail "crash or bad status $st: $line ($(head -c 200 "$T/err"))"; return; fi
   [[ "|$want|" == *"|$st|"* ]] || fail "status $st, want $want: $line ($(head -c 200 "$T/err"))"
+  left=("$T/w"/*)
   if [ $st -ne 0 ] && [ $st -ne 1 ]; then
-    [ "$(wc -l <"$T/err")" -eq 1 ] || fail "stderr not one line: $line: $(head -c 300 "$T/err")"
-    [ -z "$(ls -A "$T/w")" ] || fail "left $(ls -A "$T/w"): $line"
+    local err
+    mapfile -t err <"$T/err"
+    [ ${#err[@]} -eq 1 ] || fail "stderr not one line: $line: $(head -c 300 "$T/err")"
+    [ ${#left[@]} -eq 0 ] || fail "left ${left[*]##*/}: $line"
   fi
   # Exit 1 writes nothing, except for the tools whose rows say per input what was found
-  # (hedgehog-query: ROWS_ON_1=1).
-  [ $st -eq 1 ] && [ -z "${ROWS_ON_1:-}" ] && [ -n "$(ls -A "$T/w")" ] && fail "no solution but wrote $(ls -A "$T/w"): $line"
+  # (hedgehog-query, throw-sim: ROWS_ON_1=1).
+  [ $st -eq 1 ] && [ -z "${ROWS_ON_1:-}" ] && [ ${#left[@]} -gt 0 ] && fail "no solution but wrote ${left[*]##*/}: $line"
   return 0
 }
 
@@ -154,6 +161,33 @@ for ((i = 0; i < CASES; ++i)); do
     4) check 4 throw-traj "${args[@]}" "$(pick -o --csv)" "$T/nodir/t.out" ;;
   esac
 done
+
+# ---- throw-sim ----
+"$BIN/throw-traj" --q 0.1606,0.1445,0,-1.1045,0,2.6144,-0.2835 --dq 0.6716,-1.9533,0,1.6669,0,0.6433,0 \
+  --no-cartesian-limit -q -o "$T/st.tkb" || fail "sample trajectory for throw-sim"
+head -c 600 "$T/st.tkb" >"$T/sttrunc.tkb"
+ts_good=("--target 1.2,0,0" "--box-size 0.3,0.3,0.1" "--ground-z -0.6" "--radius 0.025" "--mass 0.1"
+  "--friction 0.5,0.005,0.0001" "--solref 0.02,1" "--solimp 0.9,0.95,0.001" "--condim 1" "--timestep 0.002"
+  "--finger-speed 0.1" "--gripper-delay 0.01" "--release-delay 0.01" "--speed-scale 0.9" "--trials 2"
+  "--release-jitter 0.005" "--speed-noise 0.01" "--seed 3" "--trace tr.csv" "--format jsonl" "--threads 1"
+  "--throw 0" "-o s.tkb")
+ts_bad=("--radius 0" "--radius 0.05" "--mass -1" "--friction 1,2" "--condim 2" "--timestep 0" "--timestep 0.1"
+  "--finger-speed 0" "--gripper-delay -1" "--release-delay 2" "--speed-scale 0" "--speed-scale 2" "--trials 0"
+  "--release-jitter -1" "--seed -1" "--format xml" "--throw 5" "--target 0,0.05,0" "--ground-z 1"
+  "--box-size 0,1,1")
+ROWS_ON_1=1  # its rows are written whether or not the ball ends in the box
+for ((i = 0; i < CASES; ++i)); do
+  args=(-i "$T/st.tkb" --target 1.2,0,0 --timestep 0.004 -q -o s.csv)
+  for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${ts_good[@]}")"; args+=("${a[@]}"); done
+  case $((RANDOM % 5)) in
+    0) check "0|1" throw-sim "${args[@]}" ;;
+    1) read -ra a <<<"$(pick "${ts_bad[@]}")"; check 2 throw-sim "${args[@]}" "${a[@]}" ;;
+    2) check 2 throw-sim "${args[@]}" "$(pick --radius --mass --timestep --speed-scale --release-jitter)" "$(bad_number)" ;;
+    3) check 3 throw-sim "${args[@]}" -i "$(pick "$T/missing.tkb" "$T/sttrunc.tkb" "$T/qh.tkb")" ;;
+    4) check 4 throw-sim "${args[@]}" "$(pick -o --trace)" "$T/nodir/s.out" ;;
+  esac
+done
+ROWS_ON_1=
 
 # ---- tk-info / tk-dump ----
 "$BIN/brt-gen" -o "$T/b.tkb" --land-vr 0.5:0.5:1.5 --horizon 0.3 --dt 0.05 -q || fail "sample BRT"
