@@ -52,7 +52,8 @@ bad_number() { pick nan inf -inf x 1..2 "" 1e400 0x; }
 bs_good=("--m1 0.05" "--m2 0.2" "--length 0.18" "--height 0.22" "--radius 0.03" "--gravity 9.81"
   "--state 0,0.5,0.1,2,-2.49,-5" "--force 1,0" "--force-duration 0.01" "--force-node 2"
   "--integrator dopri" "--integrator rk4" "--dt 0.002" "--rtol 1e-8" "--atol 1e-10" "--t-end 0.3"
-  "--floor -0.5" "--max-time 2" "--upright-tol 10deg" "--landing-model tilt" "--format jsonl" "-q")
+  "--floor -0.5" "--max-time 2" "--upright-tol 10deg" "--landing-model tilt" "--format jsonl" "-q" "--quiet"
+  "--trajectory tr.csv" "--output o.csv")
 bs_bad=("--m1 -1" "--m2 0" "--length -0.1" "--radius 0" "--gravity -9.81" "--dt 0" "--t-end -1"
   "--rtol 0" "--rtol 1e-30" "--atol -1" "--force-node 3" "--integrator euler" "--max-time 0"
   "--upright-tol 200deg" "--upright-tol 90" "--state 0,0,1e308,1e308,0,0" "--format xml" "--state 1,2")
@@ -69,7 +70,7 @@ done
 
 # ---- brt-gen ----
 bg_good=("--land-vz -3:0.5:-1" "--horizon 0.4" "--dt 0.02" "--gravity 9.81" "--drag 0.01"
-  "--dz-range -1:1" "--pitch-range 0:60deg" "--vmax 5" "--max-memory 64M" "-q")
+  "--dz-range -1:1" "--pitch-range 0:60deg" "--vmax 5" "--max-memory 64M" "-q" "--quiet")
 bg_bad=("--land-vr 0.2:1e-300:1" "--dt 1e-300" "--dt 0" "--horizon -1" "--drag -1" "--land-vr 0.2:0:1"
   "--land-vz 1:0.5:2" "--pitch-range 2:1" "--vmax 0" "--max-memory 1K" "--dt 5")
 for ((i = 0; i < CASES; ++i)); do
@@ -86,7 +87,9 @@ done
 # ---- flip-solve ----
 fs_good=("--land-z 0" "--land-pitch -90deg" "--turn ccw" "--lp pinv" "--pinv-solver simplex"
   "--vz-grid 8" "--vz-tol 1e-5" "--no-cartesian-limit" "--no-rotation-limit" "--release-impulse"
-  "--m1 0.03" "--bottle-axis z" "--point-mass" "--threads 1" "-q")
+  "--m1 0.03" "--bottle-axis z" "--point-mass" "--threads 1" "-q" "--quiet" "--land-x 0.8"
+  "--cartesian-limit" "--cart-rot-speed-max 3" "--release-force 1,0" "--release-duration 0.01"
+  "--tip panda_grasptarget" "--output f.csv")
 fs_bad=("--land-z -1e308" "--land-pitch -90" "--grid-step 0" "--base-q $Q" "--vz-grid 1" "--vz-tol 0"
   "--m1 -1" "--gravity 0" "--bottle-axis w" "--lp x" "--release-node 3" "--max-axis-tilt 90"
   "--flipset -" "--q 0,0")
@@ -104,7 +107,8 @@ done
 
 # ---- hedgehog-build ----
 hb_good=("--phi -60:30:60deg" "--gamma 20:25:70deg" "--no-cartesian-limit" "--lp pinv" "--bin tolerance"
-  "--keep 2" "--threads 1" "--sv-min 0.05" "--joint-margin 0.05" "--shard 2/3" "--robot fr3")
+  "--keep 2" "--threads 1" "--sv-min 0.05" "--joint-margin 0.05" "--shard 2/3" "--robot fr3"
+  "--mesh-joints 2,3,4,5,6" "--sv-jacobian linear" "--tip panda_grasptarget" "--quiet")
 hb_bad=("--dq 0" "--dq -1" "--keep 0" "--threads 0" "--d 0.8:0.2:0.2" "--z 0:0:1" "--gamma 100:5:200deg"
   "--lp nope" "--bin x" "--shard 3/2" "--shard 0/2" "--sv-min -1" "--joint-margin -0.1" "--kind mobile"
   "--max-memory 1K")
@@ -124,9 +128,11 @@ done
 "$BIN/brt-gen" -q --land-vr 0.2:0.2:3 --land-vz -5:0.2:-0.5 -o "$T/qb.tkb" || fail "sample BRT for the query"
 "$BIN/hedgehog-build" -q --dq 0.6 -o "$T/qh.tkb" || fail "sample hedgehog for the query"
 head -c 1000 "$T/qh.tkb" >"$T/qtrunc.tkb"
+printf '1 0.4 0\n# a comment\n0.8,-0.3,0.1\n' >"$T/qt.txt"
 hq_good=("--match sorted" "--match vectorized" "--brt-bin tolerance" "--z-tol 0.02" "--gamma-tol 0.5deg"
   "--tol 0.1" "--margin 0.05" "--select speed" "--select landing" "--all" "--max-candidates 8" "--raw"
-  "--stoppable" "--format jsonl" "--target 10,0,0" "--target 0.5,-0.5,-0.2")
+  "--stoppable" "--format jsonl" "--target 10,0,0" "--target 0.5,-0.5,-0.2" "--stats" "--match-only"
+  "--verbose" "--quiet" "--targets $T/qt.txt" "--tip panda_grasptarget" "--output q2.csv")
 hq_bad=("--method nope" "--match x" "--tol 0" "--tol -1" "--margin -1" "--max-candidates 0" "--select x"
   "--z-tol 0" "--gamma-tol 0" "--format xml" "--target 1,2" "--raw --method mobile" "--brt-bin x")
 ROWS_ON_1=1  # its rows are written whether or not a target is reached
@@ -146,19 +152,24 @@ done
 ROWS_ON_1=
 
 # ---- throw-traj ----
+"$BIN/hedgehog-query" --hedgehog "$T/qh.tkb" --brt "$T/qb.tkb" --target 1,0.4,0 -q -o /dev/null --throwset "$T/tts.tkb" ||
+  fail "sample THROWSET for throw-traj"
 tt_good=("--rate 500" "--release-delay 0.02" "--no-cartesian-limit" "--select duration" "--robot fr3"
-  "--start 0,-0.785398,0,-2.356194,0,1.570796,0.785398")
+  "--start 0,-0.785398,0,-2.356194,0,1.570796,0.785398" "--samples s.csv" "--tip panda_grasptarget"
+  "--quiet" "--output t2.tkb")
 tt_bad=("--rate 0" "--rate 1e6" "--release-delay -1" "--release-delay 11" "--q 1,2" "--start 0,0"
   "--select x" "--row 0")
 for ((i = 0; i < CASES; ++i)); do
   args=(--q 0,-0.3,0,-2.2,0,2.0,0.785 --dq 0,0.5,0,0.8,0,-0.5,0 -q)
   for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${tt_good[@]}")"; args+=("${a[@]}"); done
-  case $((RANDOM % 5)) in
+  case $((RANDOM % 6)) in
     0) check "0|1" throw-traj "${args[@]}" -o t.tkb ;;
     1) read -ra a <<<"$(pick "${tt_bad[@]}")"; check 2 throw-traj "${args[@]}" "${a[@]}" -o t.tkb ;;
     2) check 2 throw-traj "${args[@]}" "$(pick --rate --release-delay)" "$(bad_number)" -o t.tkb ;;
     3) check 3 throw-traj "${args[@]}" --limits "$T/missing.yaml" -o t.tkb ;;
     4) check 4 throw-traj "${args[@]}" "$(pick -o --csv)" "$T/nodir/t.out" ;;
+    5) want="0|1"; [[ " ${args[*]} " == *" fr3 "* ]] && want=3  # a Panda THROWSET for the FR3: refused
+       check "$want" throw-traj --input "$T/tts.tkb" "${args[@]:4}" -o t.tkb ;;
   esac
 done
 
@@ -170,14 +181,14 @@ ts_good=("--target 1.2,0,0" "--box-size 0.3,0.3,0.1" "--ground-z -0.6" "--radius
   "--friction 0.5,0.005,0.0001" "--solref 0.02,1" "--solimp 0.9,0.95,0.001" "--condim 1" "--timestep 0.002"
   "--finger-speed 0.1" "--gripper-delay 0.01" "--release-delay 0.01" "--speed-scale 0.9" "--trials 2"
   "--release-jitter 0.005" "--speed-noise 0.01" "--seed 3" "--trace tr.csv" "--format jsonl" "--threads 1"
-  "--throw 0" "-o s.tkb")
+  "--throw 0" "-o s.tkb" "--tip panda_grasptarget" "--quiet" "--output s2.csv")
 ts_bad=("--radius 0" "--radius 0.05" "--mass -1" "--friction 1,2" "--condim 2" "--timestep 0" "--timestep 0.1"
   "--finger-speed 0" "--gripper-delay -1" "--release-delay 2" "--speed-scale 0" "--speed-scale 2" "--trials 0"
   "--release-jitter -1" "--seed -1" "--format xml" "--throw 5" "--target 0,0.05,0" "--ground-z 1"
   "--box-size 0,1,1")
 ROWS_ON_1=1  # its rows are written whether or not the ball ends in the box
 for ((i = 0; i < CASES; ++i)); do
-  args=(-i "$T/st.tkb" --target 1.2,0,0 --timestep 0.004 -q -o s.csv)
+  args=(--input "$T/st.tkb" --target 1.2,0,0 --timestep 0.004 -q -o s.csv)
   for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${ts_good[@]}")"; args+=("${a[@]}"); done
   case $((RANDOM % 5)) in
     0) check "0|1" throw-sim "${args[@]}" ;;
@@ -195,11 +206,11 @@ head -c 100 "$T/b.tkb" >"$T/trunc.tkb"
 printf 'not a tkb file at all\n' >"$T/junk.tkb"
 for ((i = 0; i < CASES; ++i)); do
   case $((RANDOM % 6)) in
-    0) check 0 tk-info "$T/b.tkb" ;;
+    0) read -ra a <<<"$(pick "" --json "--get tool" "--get command")"; check 0 tk-info "${a[@]}" "$T/b.tkb" ;;
     1) f=$(pick "$T/trunc.tkb" "$T/junk.tkb" "$T/missing.tkb")
        if [ $((RANDOM % 2)) -eq 0 ]; then check 3 tk-info "$f"; else check 3 tk-dump "$f" states; fi ;;
-    2) check 0 tk-dump "$T/b.tkb" states $(pick "" --csv) ;;
-    3) check 0 tk-dump "$T/b.tkb" states --npy -o x.npy ;;
+    2) check 0 tk-dump "$T/b.tkb" states $(pick "" --csv --long --wide) ;;
+    3) check 0 tk-dump "$T/b.tkb" states --npy "$(pick -o --output)" x.npy ;;
     4) check 3 tk-dump "$T/b.tkb" "$(pick nosuch vmax xyz)" ;;
     5) check 2 tk-dump "$T/b.tkb" states "$(pick --npy --bogus "--csv --npy" "-o")" ;;
   esac

@@ -103,6 +103,16 @@ run 0 -i "$T/ts.tkb" --row 2 -q --csv "$T/r2.csv"
 [ ! -s "$T/err" ] || fail "--quiet wrote: $(cat "$T/err")"
 [ "$(cut -d, -f1 "$T/r2.csv" | sed 1d | sort -u)" = "2" ] || fail "--row 2"
 run 2 -i "$T/ts.tkb" --row 9; one_line_error "--row 9" "row 9 is past the last row (5 rows)"
+# Another robot's (or chain's) release states are refused, naming both.
+"$BIN/make_throwset" "$T/other.tkb" robot=other.urdf robot_sha256=$(printf '0%.0s' $(seq 64)) <"$T/rows.txt" ||
+  fail "make_throwset other"
+run 3 -i "$T/other.tkb"
+grep -q "^throw-traj: $T/other.tkb: made for another robot: its URDF 'other.urdf' has SHA-256 000000000000..., the robot given has " "$T/err" ||
+  fail "another robot's THROWSET: $(cat "$T/err")"
+"$BIN/make_throwset" "$T/chain.tkb" base=panda_link0 tip=panda_link8 <"$T/rows.txt" || fail "make_throwset chain"
+run 3 -i "$T/chain.tkb"
+grep -q "made for the chain panda_link0 -> panda_link8, the robot given has panda_link0 -> panda_grasptarget" "$T/err" ||
+  fail "another chain's THROWSET: $(cat "$T/err")"
 run 1 -i "$T/ts.tkb" --row 3 -o "$T/none.tkb"
 grep -q '^throw-traj: row 3: no feasible stop' "$T/err" || fail "row 3 alone: $(cat "$T/err")"
 [ ! -e "$T/none.tkb" ] || fail "row 3 alone: wrote a file"

@@ -1,7 +1,8 @@
 // Test helper: writes a THROWSET .tkb (the kind hedgehog-query writes) from lines on stdin, each
 // "q1..q7 dq1..dq7 target_x target_y target_z" (17 numbers). The columns are stored in another
-// order with an extra column, so readers must find them by name.
-//   make_throwset OUT < rows.txt
+// order with an extra column, so readers must find them by name. With KEY=VALUE arguments,
+// those metadata too (e.g. robot_sha256=... to stand for another robot's file).
+//   make_throwset OUT [KEY=VALUE ...] < rows.txt
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -12,8 +13,8 @@
 #include "throwkit/io/tkb.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: make_throwset OUT < rows.txt\n");
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: make_throwset OUT [KEY=VALUE ...] < rows.txt\n");
     return 2;
   }
   std::vector<std::string> cols = {"target_x", "target_y", "target_z", "speed"};
@@ -40,6 +41,15 @@ int main(int argc, char** argv) {
   try {
     throwkit::tkb::Writer w("THROWSET");
     w.set_meta("tool", "make_throwset");
+    for (int k = 2; k < argc; ++k) {
+      const std::string kv = argv[k];
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) {
+        std::fprintf(stderr, "make_throwset: '%s' is not KEY=VALUE\n", argv[k]);
+        return 2;
+      }
+      w.set_meta(kv.substr(0, eq), kv.substr(eq + 1));
+    }
     w.add_array("throws", data.data(), {rows, static_cast<int64_t>(cols.size())}, cols);
     w.write(argv[1]);
   } catch (const throwkit::Error& e) {

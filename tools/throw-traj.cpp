@@ -163,7 +163,7 @@ int body(int argc, char** argv) {
     r.target.setConstant(std::nan(""));
     rows.push_back(r);
   } else {
-    rows = tj::read_release_states(input, n, row);
+    rows = tj::read_release_states(input, robot, row);
   }
 
   tj::PlanOptions o;

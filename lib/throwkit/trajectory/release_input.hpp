@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "throwkit/query/throw_table.hpp"
+#include "throwkit/robot/robot.hpp"
 
 namespace throwkit::trajectory {
 
@@ -21,9 +22,10 @@ struct ReleaseRow {
   Eigen::Vector3d target;  //!< target point [m] (NaN when the file has no target columns)
 };
 
-//! Reads every row (or only row `only` when >= 0) of PATH for a DOF-joint arm. Errors
-//! (file_error, exit 3): neither a THROWSET nor a FLIPSET, missing column q<i>/dq<i>, non-finite entries; `only`
-//! past the last row -> usage_error "row K is past the last row (N rows)".
-std::vector<ReleaseRow> read_release_states(const std::string& path, int dof, long only = -1);
+//! Reads every row (or only row `only` when >= 0) of PATH for `robot`'s arm. Errors (file_error,
+//! exit 3): neither a THROWSET nor a FLIPSET; made for another robot (its robot_sha256 differs
+//! from the URDF's) or another chain (base, tip), both named; missing column q<i>/dq<i>;
+//! non-finite entries. `only` past the last row -> ValueError "row K is past the last row (N rows)".
+std::vector<ReleaseRow> read_release_states(const std::string& path, const RobotModel& robot, long only = -1);
 
 }  // namespace throwkit::trajectory
