@@ -123,8 +123,11 @@ set +m
 # ---- 5. angles and options that do nothing --------------------------------------------------------
 expect 2 "hedgehog-build: --phi: angle '-90' is beyond 2pi rad, radians without 'deg'; for degrees add 'deg'" \
   hedgehog-build -o h.tkb --phi -90:15:90
-expect 2 "hedgehog-build: --gamma: '.*' rad leaves \[-90deg, 90deg\]" hedgehog-build -o h.tkb --gamma 100:5:200deg
-expect 2 "hedgehog-build: --phi: '.*' rad leaves \[-180deg, 180deg\]" hedgehog-build -o h.tkb --phi -200:20:0deg
+expect 2 "hedgehog-build: --gamma: 100deg to 200deg leaves \[-90deg, 90deg\]" hedgehog-build -o h.tkb --gamma 100:5:200deg
+expect 2 "hedgehog-build: --phi: -200deg to 0deg leaves \[-180deg, 180deg\]" hedgehog-build -o h.tkb --phi -200:20:0deg
+expect 2 "hedgehog-build: --gamma: 5.72958deg to 343.775deg leaves \[-90deg, 90deg\]" hedgehog-build -o h.tkb --gamma 0.1:0.1:6
+expect 2 "brt-gen: --pitch-range: 0deg to 100deg leaves \[-90deg, 90deg\]" brt-gen -o b.tkb --pitch-range 0:100deg
+expect 2 "hedgehog-query: --gamma-tol: 171.887deg leaves \[-90deg, 90deg\]" hedgehog-query --hedgehog h.tkb --brt b.tkb --gamma-tol 3
 expect 2 "flip-solve: --land-pitch: angle '-90' is beyond 2pi rad" flip-solve --q $Q --land-pitch -90
 expect 2 'hedgehog-build: --dq: has no effect with --merge' hedgehog-build --merge -o h.tkb --dq 0.2 a.tkb b.tkb
 expect 2 'flip-solve: --grid-step: has no effect with --q' flip-solve --q $Q --grid-step 0

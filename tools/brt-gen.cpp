@@ -81,7 +81,12 @@ int body(int argc, char** argv) {
       case kGravity: p.gravity = cli::parse_double("--gravity", arg); break;
       case kDrag: p.drag = cli::parse_double("--drag", arg); break;
       case kDz: p.dz_range = parse_interval("--dz-range", arg, false); break;
-      case kPitch: p.pitch_range = parse_interval("--pitch-range", arg, true); break;
+      case kPitch: {
+        const auto pitch = parse_interval("--pitch-range", arg, true);
+        cli::require_angles_within("--pitch-range", pitch.min, pitch.max, M_PI / 2);
+        p.pitch_range = pitch;
+        break;
+      }
       case kVmax: p.vmax = cli::parse_double("--vmax", arg); break;
       case kMem: p.max_memory = cli::parse_size("--max-memory", arg); break;
     }

@@ -161,14 +161,8 @@ int body(int argc, char** argv) {
   const bool quiet = std_opts.quiet;
   if (out.empty()) throw usage_error("missing -o FILE (see --help)");
   cli::refuse_binary_to_terminal("-o", out, "a HEDGEHOG .tkb file");
-  // Physically meaningful directions only: yaw phi within [-180, 180] deg, pitch gamma within [-90, 90] deg.
-  auto check_axis = [](const char* flag, const GridAxis& a, double limit, const char* limit_text) {
-    const double lo = a.start, hi = a.value(a.count - 1), slack = 1e-12;
-    if (lo < -limit - slack || hi > limit + slack)
-      throw usage_error(std::string(flag) + ": '" + a.to_string() + "' rad leaves [" + limit_text + "]");
-  };
-  check_axis("--phi", opt.grid.phi, M_PI, "-180deg, 180deg");
-  check_axis("--gamma", opt.grid.gamma, M_PI / 2, "-90deg, 90deg");
+  cli::require_angles_within("--phi", opt.grid.phi.start, opt.grid.phi.value(opt.grid.phi.count - 1), M_PI);
+  cli::require_angles_within("--gamma", opt.grid.gamma.start, opt.grid.gamma.value(opt.grid.gamma.count - 1), M_PI / 2);
   if (merge) {
     // A merge copies the shards' grid and mesh: options that set them would do nothing.
     const std::pair<int, const char*> built[] = {{kKind, "--kind"}, {kD, "--d"}, {kZ, "--z"}, {kPhi, "--phi"},

@@ -187,7 +187,10 @@ int body(int argc, char** argv) {
       case kMatch: opt.matcher = kMatchers.parse("--match", arg); break;
       case kBrtBin: opt.brt_bin.rule = kBinnings.parse("--brt-bin", arg); break;
       case kZTol: opt.brt_bin.z_tol = cli::parse_double("--z-tol", arg); break;
-      case kGTol: opt.brt_bin.gamma_tol = cli::parse_angle("--gamma-tol", arg); break;
+      case kGTol:  // a half-width: beyond 90 degrees it would cover every pitch
+        opt.brt_bin.gamma_tol = cli::parse_angle("--gamma-tol", arg);
+        cli::require_angles_within("--gamma-tol", opt.brt_bin.gamma_tol, opt.brt_bin.gamma_tol, M_PI / 2);
+        break;
       case kTol: opt.tol = cli::parse_double("--tol", arg); break;
       case kMargin: opt.margin = cli::parse_double("--margin", arg); break;
       case kSelect: opt.select = kSelects.parse("--select", arg); break;

@@ -151,6 +151,14 @@ std::pair<double, double> parse_interval(const std::string& opt, const std::stri
   return {v[0], v[1]};
 }
 
+void require_angles_within(const std::string& opt, double lo, double hi, double limit) {
+  constexpr double kSlack = 1e-12;  // [rad]: a grid's last point computed as start + k step
+  if (lo >= -limit - kSlack && hi <= limit + kSlack) return;
+  const auto deg = [](double rad) { return format_printf("%.6g", rad * 180 / M_PI) + "deg"; };
+  const std::string given = lo == hi ? deg(lo) : deg(lo) + " to " + deg(hi);
+  throw usage_error(opt + ": " + given + " leaves [" + deg(-limit) + ", " + deg(limit) + "]");
+}
+
 uint64_t parse_size(const std::string& opt, const std::string& text) {
   std::string number = text;
   double scale = 1;

@@ -35,6 +35,11 @@ Range parse_range(const std::string& opt, const std::string& text, bool angle = 
 //! text (then it applies to the parts without a unit of their own).
 std::pair<double, double> parse_interval(const std::string& opt, const std::string& text, bool angle = false);
 
+//! Physically meaningful directions only: throws usage_error when the angles [lo, hi] [rad] leave
+//! [-limit, limit] (yaw: pi, pitch: pi/2); the message gives every angle in degrees:
+//! "--gamma: 100deg to 200deg leaves [-90deg, 90deg]" (one angle when lo == hi).
+void require_angles_within(const std::string& opt, double lo, double hi, double limit);
+
 //! Bytes with an optional binary suffix K, M, G or T ("4G" = 4 * 2^30); at least 1 byte.
 uint64_t parse_size(const std::string& opt, const std::string& text);
 
