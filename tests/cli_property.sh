@@ -45,6 +45,14 @@ check() {
   return 0
 }
 
+# --tip @TIP: the tip link of the robot the case picked (a Panda link on the FR3 would be a file
+# error, not the mistake generated).
+fix_tip() {
+  local tip=panda_grasptarget
+  [[ " ${args[*]} " == *" fr3 "* ]] && tip=fr3_hand_tcp
+  args=("${args[@]//@TIP/$tip}")
+}
+
 # Values: a good one per option, and wrong ones of the kind that must give 2.
 bad_number() { pick nan inf -inf x 1..2 "" 1e400 0x; }
 
@@ -60,6 +68,7 @@ bs_bad=("--m1 -1" "--m2 0" "--length -0.1" "--radius 0" "--gravity -9.81" "--dt 
 for ((i = 0; i < CASES; ++i)); do
   args=(--t-end 0.2)
   for ((k = RANDOM % 4; k > 0; --k)); do read -ra a <<<"$(pick "${bs_good[@]}")"; args+=("${a[@]}"); done
+  fix_tip
   case $((RANDOM % 4)) in
     0) check "0|1" bottle-sim "${args[@]}" ;;
     1) read -ra a <<<"$(pick "${bs_bad[@]}")"; check 2 bottle-sim "${args[@]}" "${a[@]}" ;;
@@ -76,6 +85,7 @@ bg_bad=("--land-vr 0.2:1e-300:1" "--dt 1e-300" "--dt 0" "--horizon -1" "--drag -
 for ((i = 0; i < CASES; ++i)); do
   args=(--land-vr 0.5:0.5:1.5 --horizon 0.3 --dt 0.05)
   for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${bg_good[@]}")"; args+=("${a[@]}"); done
+  fix_tip
   case $((RANDOM % 4)) in
     0) check "0|1" brt-gen "${args[@]}" -o b.tkb ;;
     1) read -ra a <<<"$(pick "${bg_bad[@]}")"; check 2 brt-gen "${args[@]}" "${a[@]}" -o b.tkb ;;
@@ -89,13 +99,14 @@ fs_good=("--land-z 0" "--land-pitch -90deg" "--turn ccw" "--lp pinv" "--pinv-sol
   "--vz-grid 8" "--vz-tol 1e-5" "--no-cartesian-limit" "--no-rotation-limit" "--release-impulse"
   "--m1 0.03" "--bottle-axis z" "--point-mass" "--threads 1" "-q" "--quiet" "--land-x 0.8"
   "--cartesian-limit" "--cart-rot-speed-max 3" "--release-force 1,0" "--release-duration 0.01"
-  "--tip panda_grasptarget" "--output f.csv")
+  "--tip @TIP" "--output f.csv")
 fs_bad=("--land-z -1e308" "--land-pitch -90" "--grid-step 0" "--base-q $Q" "--vz-grid 1" "--vz-tol 0"
   "--m1 -1" "--gravity 0" "--bottle-axis w" "--lp x" "--release-node 3" "--max-axis-tilt 90"
-  "--flipset -" "--q 0,0")
+  "--flipset - --output -" "--q 0,0")
 for ((i = 0; i < CASES; ++i)); do
   args=(--q $Q)
   for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${fs_good[@]}")"; args+=("${a[@]}"); done
+  fix_tip
   case $((RANDOM % 5)) in
     0) check "0|1" flip-solve "${args[@]}" ;;
     1) read -ra a <<<"$(pick "${fs_bad[@]}")"; check 2 flip-solve "${args[@]}" "${a[@]}" ;;
@@ -108,13 +119,14 @@ done
 # ---- hedgehog-build ----
 hb_good=("--phi -60:30:60deg" "--gamma 20:25:70deg" "--no-cartesian-limit" "--lp pinv" "--bin tolerance"
   "--keep 2" "--threads 1" "--sv-min 0.05" "--joint-margin 0.05" "--shard 2/3" "--robot fr3"
-  "--mesh-joints 2,3,4,5,6" "--sv-jacobian linear" "--tip panda_grasptarget" "--quiet")
+  "--mesh-joints 2,3,4,5,6" "--sv-jacobian linear" "--tip @TIP" "--quiet")
 hb_bad=("--dq 0" "--dq -1" "--keep 0" "--threads 0" "--d 0.8:0.2:0.2" "--z 0:0:1" "--gamma 100:5:200deg"
   "--lp nope" "--bin x" "--shard 3/2" "--shard 0/2" "--sv-min -1" "--joint-margin -0.1" "--kind mobile"
   "--max-memory 1K")
 for ((i = 0; i < CASES; ++i)); do
   args=(--dq 0.8 --d 0.2:0.2:0.8 --z 0.2:0.2:0.8 -q)
   for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${hb_good[@]}")"; args+=("${a[@]}"); done
+  fix_tip
   case $((RANDOM % 5)) in
     0) check "0|1" hedgehog-build "${args[@]}" -o h.tkb ;;
     1) read -ra a <<<"$(pick "${hb_bad[@]}")"; check 2 hedgehog-build "${args[@]}" "${a[@]}" -o h.tkb ;;
@@ -132,13 +144,14 @@ printf '1 0.4 0\n# a comment\n0.8,-0.3,0.1\n' >"$T/qt.txt"
 hq_good=("--match sorted" "--match vectorized" "--brt-bin tolerance" "--z-tol 0.02" "--gamma-tol 0.5deg"
   "--tol 0.1" "--margin 0.05" "--select speed" "--select landing" "--all" "--max-candidates 8" "--raw"
   "--stoppable" "--format jsonl" "--target 10,0,0" "--target 0.5,-0.5,-0.2" "--stats" "--match-only"
-  "--verbose" "--quiet" "--targets $T/qt.txt" "--tip panda_grasptarget" "--output q2.csv")
+  "--verbose" "--quiet" "--targets $T/qt.txt" "--tip @TIP" "--output q2.csv")
 hq_bad=("--method nope" "--match x" "--tol 0" "--tol -1" "--margin -1" "--max-candidates 0" "--select x"
   "--z-tol 0" "--gamma-tol 0" "--format xml" "--target 1,2" "--raw --method mobile" "--brt-bin x")
 ROWS_ON_1=1  # its rows are written whether or not a target is reached
 for ((i = 0; i < CASES; ++i)); do
   args=(--hedgehog "$T/qh.tkb" --brt "$T/qb.tkb" --target 1,0.4,0 -q)
   for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${hq_good[@]}")"; args+=("${a[@]}"); done
+  fix_tip
   case $((RANDOM % 6)) in
     0) check "0|1" hedgehog-query "${args[@]}" -o q.csv ;;
     1) read -ra a <<<"$(pick "${hq_bad[@]}")"; check 2 hedgehog-query "${args[@]}" "${a[@]}" -o q.csv ;;
@@ -155,13 +168,14 @@ ROWS_ON_1=
 "$BIN/hedgehog-query" --hedgehog "$T/qh.tkb" --brt "$T/qb.tkb" --target 1,0.4,0 -q -o /dev/null --throwset "$T/tts.tkb" ||
   fail "sample THROWSET for throw-traj"
 tt_good=("--rate 500" "--release-delay 0.02" "--no-cartesian-limit" "--select duration" "--robot fr3"
-  "--start 0,-0.785398,0,-2.356194,0,1.570796,0.785398" "--samples s.csv" "--tip panda_grasptarget"
+  "--start 0,-0.785398,0,-2.356194,0,1.570796,0.785398" "--samples s.csv" "--tip @TIP"
   "--quiet" "--output t2.tkb")
 tt_bad=("--rate 0" "--rate 1e6" "--release-delay -1" "--release-delay 11" "--q 1,2" "--start 0,0"
   "--select x" "--row 0")
 for ((i = 0; i < CASES; ++i)); do
   args=(--q 0,-0.3,0,-2.2,0,2.0,0.785 --dq 0,0.5,0,0.8,0,-0.5,0 -q)
   for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${tt_good[@]}")"; args+=("${a[@]}"); done
+  fix_tip
   case $((RANDOM % 6)) in
     0) check "0|1" throw-traj "${args[@]}" -o t.tkb ;;
     1) read -ra a <<<"$(pick "${tt_bad[@]}")"; check 2 throw-traj "${args[@]}" "${a[@]}" -o t.tkb ;;
@@ -181,7 +195,7 @@ ts_good=("--target 1.2,0,0" "--box-size 0.3,0.3,0.1" "--ground-z -0.6" "--radius
   "--friction 0.5,0.005,0.0001" "--solref 0.02,1" "--solimp 0.9,0.95,0.001" "--condim 1" "--timestep 0.002"
   "--finger-speed 0.1" "--gripper-delay 0.01" "--release-delay 0.01" "--speed-scale 0.9" "--trials 2"
   "--release-jitter 0.005" "--speed-noise 0.01" "--seed 3" "--trace tr.csv" "--format jsonl" "--threads 1"
-  "--throw 0" "-o s.tkb" "--tip panda_grasptarget" "--quiet" "--output s2.csv")
+  "--throw 0" "-o s.tkb" "--tip @TIP" "--quiet" "--output s2.csv")
 ts_bad=("--radius 0" "--radius 0.05" "--mass -1" "--friction 1,2" "--condim 2" "--timestep 0" "--timestep 0.1"
   "--finger-speed 0" "--gripper-delay -1" "--release-delay 2" "--speed-scale 0" "--speed-scale 2" "--trials 0"
   "--release-jitter -1" "--seed -1" "--format xml" "--throw 5" "--target 0,0.05,0" "--ground-z 1"
@@ -190,6 +204,7 @@ ROWS_ON_1=1  # its rows are written whether or not the ball ends in the box
 for ((i = 0; i < CASES; ++i)); do
   args=(--input "$T/st.tkb" --target 1.2,0,0 --timestep 0.004 -q -o s.csv)
   for ((k = RANDOM % 3; k > 0; --k)); do read -ra a <<<"$(pick "${ts_good[@]}")"; args+=("${a[@]}"); done
+  fix_tip
   case $((RANDOM % 5)) in
     0) check "0|1" throw-sim "${args[@]}" ;;
     1) read -ra a <<<"$(pick "${ts_bad[@]}")"; check 2 throw-sim "${args[@]}" "${a[@]}" ;;
