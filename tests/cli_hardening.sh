@@ -41,6 +41,9 @@ expect 2 'bottle-sim: --rtol: relative tolerance rtol must be >= 1e-14' \
   bottle-sim --t-end 0.01 --integrator dopri --rtol 1e-30 --atol 1e-30
 expect 2 "brt-gen: --land-vr: '0.2:1e-300:1' has 8e+299 points, more than 100000000" \
   brt-gen -o x.tkb --land-vr 0.2:1e-300:1
+expect 2 'hedgehog-build: --dq: joint mesh step dq 0.01 rad: the joint mesh has more than 2^40 (1.1e12) configurations; binning them alone needs more than 16 TiB' \
+  hedgehog-build -o h.tkb --dq 0.01
+expect 2 'hedgehog-build: the build needs about [0-9.]* GiB of memory, more than --max-memory 4.0 GiB' hedgehog-build -o h.tkb --dq 0.05
 # The memory figure is printed in full (it used to be cut by a 48/160-byte buffer).
 expect 2 'brt-gen: --max-memory: the grid needs about [0-9.e+]* GiB of memory ([0-9.e+]* states x 56 B x 3 buffers), above the memory limit 4.0 GiB$' \
   brt-gen -o x.tkb --dt 1e-300
@@ -99,6 +102,17 @@ expect 2 "hedgehog-build: -o: '.*panda.limits' is the --limits input" hedgehog-b
 expect 2 "flip-solve: -o: '.*panda.urdf' is the --robot input" flip-solve --q $Q -o "$THROWKIT_SHARE/robots/panda.urdf"
 expect 2 "bottle-sim: --trajectory and -o both write to 'b.csv'" bottle-sim --t-end 0.1 --trajectory b.csv -o b.csv
 for f in t hh ts tr; do cmp -s "$W/$f".* "$W/${f}0".* || fail "an input was changed: $f"; done
+# An empty output name is a command-line error in every tool, never stdout or "not given".
+for cmd in "brt-gen" "hedgehog-build" "flip-solve --q $Q" "bottle-sim" "tk-dump $T/b.tkb states" \
+           "hedgehog-query --hedgehog $W/hh.tkb --brt $T/b.tkb --target 1,0.4,0" "throw-traj -i $W/ts.tkb" "throw-sim -i $W/tr.tkb"; do
+  read -ra c <<<"$cmd"
+  expect 2 "${c[0]}: -o: empty file name" "${c[@]}" -o ''
+done
+expect 2 'flip-solve: --flipset: empty file name' flip-solve --q $Q --flipset ''
+expect 2 'hedgehog-query: --throwset: empty file name' "${HQ[@]}" --throwset ''
+expect 2 'throw-traj: --samples: empty file name' throw-traj -i "$W/ts.tkb" --samples ''
+expect 2 'throw-sim: --trace: empty file name' throw-sim -i "$W/tr.tkb" --trace ''
+expect 2 'bottle-sim: --trajectory: empty file name' bottle-sim --trajectory ''
 # A dangling link as -o: its target is created and the link stays.
 rm -rf "$T/w"; mkdir "$T/w"; ln -s made.tkb "$T/w/link.tkb"
 "$BIN/brt-gen" -o "$T/w/link.tkb" --land-vr 0.2:0.5:1.95 -q 2>"$T/err" || fail "brt-gen through a dangling link: $(cat "$T/err")"

@@ -169,7 +169,7 @@ int body(int argc, char** argv) {
       case kMaxTime: o.max_time = cli::parse_double("--max-time", arg); break;
       case kUprightTol: upright_tol = cli::parse_angle("--upright-tol", arg); break;
       case kLandingModel: tilt_model = kLandingModels.parse("--landing-model", arg); break;
-      case kTrajectory: trajectory = arg; break;
+      case kTrajectory: trajectory = cli::output_path("--trajectory", arg); break;
       case kFormat: format = cli::row_formats().parse("--format", arg); break;
     }
   }

@@ -202,7 +202,7 @@ int body(int argc, char** argv) {
       case kGravity: o.bottle.gravity = cli::parse_double("--gravity", arg); break;
       case kAxis: axis = kAxes.parse("--bottle-axis", arg); break;
       case kTilt: o.max_axis_tilt = cli::parse_angle("--max-axis-tilt", arg); break;
-      case kFlipset: flipset = arg; break;
+      case kFlipset: flipset = cli::output_path("--flipset", arg); break;
       case kPointMass: o.point_mass = true; break;
       case kMaxMem: max_memory = cli::parse_size("--max-memory", arg); break;
       case kFormat: format = cli::row_formats().parse("--format", arg); break;

@@ -198,7 +198,7 @@ int body(int argc, char** argv) {
       case kMaxCand: opt.max_candidates = cli::parse_int("--max-candidates", arg, 1, 1000000000L); break;
       case kRaw: opt.raw = true; break;
       case kFormat: format = kFormats.parse("--format", arg); break;
-      case kThrowset: throwset = arg; break;
+      case kThrowset: throwset = cli::output_path("--throwset", arg); break;
       case kStats: stats = true; break;
       case kMatchOnly: match_only = stats = true; break;
       case kStoppable: stoppable = true; break;
@@ -213,7 +213,6 @@ int body(int argc, char** argv) {
   if (brt_path.empty()) throw usage_error("missing --brt FILE (see --help)");
   // tol, margin and the binning tolerances are checked by ThrowQuery (ValueError -> kFlags).
   if (opt.raw && opt.method == q::Method::mobile) throw usage_error("--raw: needs --method expanded or direct");
-  if (output.empty()) throw usage_error("-o: empty file name");
   throwkit::require_writable_folder(output);
   if (!throwset.empty()) {
     if (throwset == "-" && output == "-") throw usage_error("--throwset -: standard output already carries the rows (use -o FILE)");

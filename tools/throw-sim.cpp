@@ -159,7 +159,7 @@ int body(int argc, char** argv) {
       case kJitter: bo.release_jitter = cli::parse_double("--release-jitter", arg); break;
       case kNoise: bo.speed_noise = cli::parse_double("--speed-noise", arg); break;
       case kSeed: bo.seed = static_cast<uint64_t>(cli::parse_int("--seed", arg, 0, 1L << 62)); break;
-      case kTrace: trace = arg; break;
+      case kTrace: trace = cli::output_path("--trace", arg); break;
       case kFormat: format = kFormats.parse("--format", arg); break;
     }
   }

@@ -104,7 +104,7 @@ int body(int argc, char** argv) {
       case kQ: qtext = arg; break;
       case kDq: dqtext = arg; break;
       case kStart: starttext = arg; break;
-      case kCsv: csv = arg; break;
+      case kCsv: csv = cli::output_path("--samples", arg); break;
       case kRate:
         rate = cli::parse_double("--rate", arg);
         rate_text = arg;

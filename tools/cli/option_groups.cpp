@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "cli/parse.hpp"
+#include "cli/streams.hpp"
 #include "throwkit/core/thread_pool.hpp"
 #include "throwkit/core/value_error.hpp"
 
@@ -91,7 +92,7 @@ std::string OutputOptions::shortopts() const {
 }
 
 void OutputOptions::parse(int id, const std::string& arg) {
-  if (id == 'o') output = arg;
+  if (id == 'o') output = output_path("-o", arg);
   if (id == 'q') quiet = true;
 }
 

@@ -44,6 +44,11 @@ bool same_file(const std::string& a, const std::string& b) {
 bool is_file(const std::string& p) { return !p.empty() && p != "-"; }
 }  // namespace
 
+std::string output_path(const std::string& flag, const std::string& text) {
+  if (text.empty()) throw usage_error(flag + ": empty file name");
+  return text;
+}
+
 void check_outputs(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs) {
   require_distinct_outputs(outputs);
   for (size_t i = 0; i < outputs.size(); ++i) {

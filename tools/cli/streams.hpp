@@ -19,6 +19,10 @@ void refuse_binary_to_terminal(const std::string& flag, const std::string& path,
 //! Throws usage_error when the output `path` is the same file (device and inode) as `input`.
 void refuse_overwriting_input(const std::string& flag, const std::string& path, const std::string& input);
 
+//! An output path typed after `flag`: an empty name is a command-line error (usage_error
+//! "FLAG: empty file name"), never standard output or "not given".
+std::string output_path(const std::string& flag, const std::string& text);
+
 //! A file a run names on its command line: the flag that gave it and its path ("-" = standard
 //! stream, "" = not given).
 using NamedPath = std::pair<std::string, std::string>;

@@ -351,7 +351,10 @@ HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, c
   }
   s.mesh = JointMesh::make(s.selection, lim.q_min, lim.q_max, opt.dq, opt.joint_margin, s.joint_names);
   const int64_t size = s.mesh.size();
-  if (size >= (int64_t(1) << 40)) throw ValueError("dq", "joint mesh step dq " + format_double(opt.dq) + " rad: the joint mesh has more than 2^40 configurations");
+  if (size >= (int64_t(1) << 40))  // 16 B of binning pairs per configuration (below): over 16 TiB
+    throw ValueError("dq", "joint mesh step dq " + format_double(opt.dq) +
+                               " rad: the joint mesh has more than 2^40 (1.1e12) configurations; binning them alone "
+                               "needs more than 16 TiB of memory (use a coarser --dq)");
   s.shard_begin = size * (opt.shard - 1) / opt.shards;
   s.shard_end = size * opt.shard / opt.shards;
 
