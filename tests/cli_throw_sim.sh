@@ -98,6 +98,16 @@ one_line "other robot" "$T/traj.tkb: planned for another robot"
 run 2 -i "$T/traj.tkb" --target 0.05,0,0
 one_line "box on the base" "--box-size: box of outer size"
 grep -q 'intersects the robot base' "$T/err" || fail "box on base: $(cat "$T/err")"
+# In a batch, a throw whose own box cannot stand is skipped with its reason; the others run.
+{ echo "$Q $DQ $target"; echo "$Q $DQ 0.05 0 0"; } | "$BIN/make_throwset" "$T/ts2.tkb" || fail "make_throwset 2"
+"$BIN/throw-traj" -i "$T/ts2.tkb" --no-cartesian-limit -o "$T/traj2.tkb" -q || fail "throw-traj -i ts2"
+run 0 -i "$T/traj2.tkb" -o "$T/s2.csv"
+grep -q '^throw-sim: throw 1 (row 1): skipped: box of outer size 0.29 x 0.29 m at target (0.05, 0, 0) intersects the robot base' "$T/err" ||
+  fail "skipped throw: $(cat "$T/err")"
+grep -q '1 of 1 trials in the box .*, 1 throws skipped (box refused)' "$T/err" || fail "skip summary: $(tail -1 "$T/err")"
+[ "$(cut -d, -f1 "$T/s2.csv" | sed 1d | tr '\n' ' ')" = "0 " ] || fail "skipped throw has rows: $(cut -d, -f1 "$T/s2.csv")"
+run 2 -i "$T/traj2.tkb" --throw 1
+one_line "every box refused" "every throw's box was refused (1), the first: box of outer size"
 run 2 -i "$T/traj.tkb" --ground-z 0.1
 one_line "ground above the base" "--ground-z: ground height must not be above the robot base"
 run 2 -i "$T/traj.tkb" --ground-z -0.1 --target 1,0,0

@@ -79,7 +79,9 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "\n"
       "Exit status: 0 every throw simulated, at least one trial in the box; 1 simulated, but no trial\n"
       "ended in the box (the rows are written); 2 bad command line (unknown option, malformed number,\n"
-      "a box that intersects the robot base or reaches below the ground, --throw past the end); 3 bad\n"
+      "a --target box that intersects the robot base or reaches below the ground, every throw's own\n"
+      "box refused, --throw past the end; in a batch a throw whose own box is refused is skipped with\n"
+      "its reason on stderr and the others run); 3 bad\n"
       "input file (not a TRAJECTORY, planned for another robot, a trajectory outside the joint\n"
       "limits, a throw without a target and no --target); 4 write or internal failure.\n"
       "\n"
@@ -203,11 +205,39 @@ int body(int argc, char** argv) {
   }
   if (!have_ground) spec.ground_z = sim::default_ground_z(lowest, spec.box);
   sim::check_scene(spec);
-  for (const Eigen::Vector3d& t : targets) sim::check_box_placement(t, spec.box, spec.ground_z);
+  // A box the user placed (--target) that cannot stand is their mistake (exit 2). In a batch, a
+  // throw whose own box cannot stand is skipped with its reason, and the batch goes on.
+  long skipped = 0;
+  std::string first_reason;
+  std::vector<std::string> skip_lines;  // printed once the batch is known to go on (else one error line)
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    if (have_target) {
+      sim::check_box_placement(targets[k], spec.box, spec.ground_z);
+      continue;
+    }
+    try {
+      sim::check_box_placement(targets[k], spec.box, spec.ground_z);
+    } catch (const throwkit::Error& e) {
+      if (first_reason.empty()) first_reason = e.what();
+      skip_lines.push_back("throw-sim: throw " + std::to_string(k + bo.first_index) + " (row " +
+                           std::to_string(file.records[k].row) + "): skipped: " + e.what());
+      targets[k].setConstant(std::nan(""));
+      ++skipped;
+    }
+  }
+  if (skipped > 0 && skipped == static_cast<long>(targets.size()))
+    throw usage_error("every throw's box was refused (" + std::to_string(skipped) + "), the first: " + first_reason);
+  if (!std_opts.quiet)
+    for (const std::string& line : skip_lines) std::fprintf(stderr, "%s\n", line.c_str());
+  const Eigen::Vector3d first_target = [&] {
+    for (const Eigen::Vector3d& t : targets)
+      if (t.allFinite()) return t;
+    return Eigen::Vector3d(1, 0, 0);
+  }();
 
-  const sim::SimModel model(robot, spec, targets.empty() ? Eigen::Vector3d(1, 0, 0) : targets.front());
+  const sim::SimModel model(robot, spec, first_target);
   throwkit::Progress progress("throw-sim", !std_opts.quiet && throwkit::stderr_is_terminal());
-  progress.start("simulating", file.records.size() * static_cast<uint64_t>(bo.trials));
+  progress.start("simulating", (file.records.size() - static_cast<std::size_t>(skipped)) * static_cast<uint64_t>(bo.trials));
   const std::vector<sim::TrialResult> results =
       sim::run_batch(model, robot, file.records, targets, bo, [&](uint64_t n) { progress.add(n); });
   progress.finish();
@@ -244,13 +274,14 @@ int body(int argc, char** argv) {
   if (!std_opts.quiet) {
     if (bo.trials > 1)
       for (std::size_t k = 0; k < s.rate.size(); ++k)
-        std::fprintf(stderr, "throw-sim: throw %zu (row %ld): %.1f %% of %d trials in the box\n", k + bo.first_index,
+        if (!std::isnan(s.rate[k])) std::fprintf(stderr, "throw-sim: throw %zu (row %ld): %.1f %% of %d trials in the box\n", k + bo.first_index,
                      file.records[k].row, 100 * s.rate[k], bo.trials);
     std::fprintf(stderr,
                  "throw-sim: %ld of %ld trials in the box (%.1f %%); landing error at the target height: median "
-                 "%.4f m, 95 %% %.4f m, max %.4f m (%ld crossed it)\n",
+                 "%.4f m, 95 %% %.4f m, max %.4f m (%ld crossed it)%s\n",
                  s.in_box, s.trials, s.trials ? 100.0 * static_cast<double>(s.in_box) / static_cast<double>(s.trials) : 0.0,
-                 s.median_error, s.p95_error, s.max_error, s.crossed);
+                 s.median_error, s.p95_error, s.max_error, s.crossed,
+                 skipped ? (", " + std::to_string(skipped) + " throws skipped (box refused)").c_str() : "");
   }
   if (s.in_box > 0) return 0;
   if (std_opts.quiet) std::fprintf(stderr, "throw-sim: none of %ld trials ended in the box\n", s.trials);

@@ -3,12 +3,9 @@
 #include <cmath>
 
 #include "throwkit/core/format.hpp"
+#include "throwkit/core/limit_slack.hpp"
 
 namespace throwkit::query {
-
-namespace {
-constexpr double kRelSlack = 1e-9;  // limits hold to this relative slack (rounding of the LP's dq)
-}
 
 ThrowChecker::ThrowChecker(const RobotModel& robot, const ThrowLimits& limits, const flight::Model& flight)
     : kin_(robot), limits_(limits), flight_(flight), J_(6, robot.dof()) {}
@@ -22,13 +19,13 @@ double ThrowChecker::landing_error(const Throw& t, const Eigen::Vector3d& target
   for (int i = 0; i < n; ++i) {
     if (!(t.q(i) >= limits_.q_min(i) - 1e-12 && t.q(i) <= limits_.q_max(i) + 1e-12))
       fail("joint " + std::to_string(i + 1) + " position " + format_double(t.q(i)) + " rad outside its limits");
-    if (!(std::fabs(t.dq(i)) <= limits_.dq_max(i) * (1 + kRelSlack)))
+    if (!within_limit(t.dq(i), limits_.dq_max(i)))
       fail("joint " + std::to_string(i + 1) + " speed " + format_double(t.dq(i)) + " rad/s above its limit");
   }
   if (limits_.ddq_max.size() == n)
     for (int i = 0; i < n; ++i) {
       const double room = std::min(t.q(i) - limits_.q_min(i), limits_.q_max(i) - t.q(i));
-      if (!(t.dq(i) * t.dq(i) <= 2 * limits_.ddq_max(i) * std::max(0.0, room) * (1 + kRelSlack) + 1e-18))
+      if (!(t.dq(i) * t.dq(i) <= 2 * limits_.ddq_max(i) * std::max(0.0, room) * (1 + kLimitRelSlack) + 1e-18))
         fail("joint " + std::to_string(i + 1) + " at " + format_double(t.dq(i)) + " rad/s cannot stop within its limits");
     }
   const Eigen::Isometry3d pose = kin_.pose(t.q);
@@ -36,8 +33,8 @@ double ThrowChecker::landing_error(const Throw& t, const Eigen::Vector3d& target
   const Eigen::Vector3d p = pose.translation();
   const Eigen::Vector3d v = J_.topRows<3>() * t.dq;
   const Eigen::Vector3d w = J_.bottomRows<3>() * t.dq;
-  if (!(v.norm() <= limits_.speed_cap * (1 + kRelSlack))) fail("tip speed " + format_double(v.norm()) + " m/s above the cap");
-  if (!(w.norm() <= limits_.rotation_cap * (1 + kRelSlack)))
+  if (!within_limit(v.norm(), limits_.speed_cap)) fail("tip speed " + format_double(v.norm()) + " m/s above the cap");
+  if (!within_limit(w.norm(), limits_.rotation_cap))
     fail("tip rotation rate " + format_double(w.norm()) + " rad/s above the cap");
   if ((pose.linear().transpose() * v).z() < -1e-9 * v.norm()) fail("velocity points into the palm");
 

@@ -64,14 +64,17 @@ std::vector<TrialResult> run_batch(const SimModel& model, const RobotModel& robo
                                    const std::vector<trajectory::TrajectoryRecord>& records,
                                    const std::vector<Eigen::Vector3d>& targets, const BatchOptions& o,
                                    const std::function<void(uint64_t)>& done) {
-  const int64_t n = static_cast<int64_t>(records.size()) * o.trials;
+  std::vector<std::size_t> kept;  // the records to simulate (a skipped one has a non-finite target)
+  for (std::size_t k = 0; k < records.size(); ++k)
+    if (targets[k].allFinite()) kept.push_back(k);
+  const int64_t n = static_cast<int64_t>(kept.size()) * o.trials;
   std::vector<TrialResult> out(static_cast<std::size_t>(n));
   const int threads = std::max(1, static_cast<int>(std::min<int64_t>(thread_count(o.threads), std::max<int64_t>(n, 1))));
   std::vector<std::unique_ptr<ThrowSimulator>> sims(static_cast<std::size_t>(threads));
   parallel_for(n, threads, [&](int64_t task, int worker) {
     auto& sim = sims[static_cast<std::size_t>(worker)];
     if (!sim) sim = std::make_unique<ThrowSimulator>(model, robot);
-    const auto k = static_cast<std::size_t>(task / o.trials);
+    const std::size_t k = kept[static_cast<std::size_t>(task / o.trials)];
     const int trial = static_cast<int>(task % o.trials);
     const trajectory::TrajectoryRecord& r = records[k];
     TrialResult& res = out[static_cast<std::size_t>(task)];
@@ -106,7 +109,7 @@ BatchSummary summarize(const std::vector<TrialResult>& results, std::size_t thro
   s.p95_error = quantile(errors, 0.95);
   s.max_error = errors.empty() ? std::nan("") : *std::max_element(errors.begin(), errors.end());
   for (std::size_t i = 0; i < throws; ++i)
-    s.rate.push_back(per[i] ? static_cast<double>(in[i]) / static_cast<double>(per[i]) : 0.0);
+    s.rate.push_back(per[i] ? static_cast<double>(in[i]) / static_cast<double>(per[i]) : std::nan(""));
   return s;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "throwkit/core/error.hpp"
+#include "throwkit/core/limit_slack.hpp"
 #include "throwkit/core/value_error.hpp"
 
 namespace throwkit::trajectory {
@@ -39,6 +40,10 @@ JointState joint_at(const std::vector<Piece>& ps, double t, std::size_t& cur) {
 }
 
 Error no_solution(const std::string& m) { return Error(Exit::no_solution, m); }
+
+// A Cartesian quantity over its limit by no more than the shared slack still holds: a release
+// twist at the cap, accepted by the query's checker, must be accepted here too.
+constexpr double kRatioMax = 1 + kLimitRelSlack;
 
 // Position limits are met to this tolerance [rad]: a motion that ends at rest exactly on a limit
 // lands there only up to rounding. clamp_positions then moves piece start positions that exceed a
@@ -164,7 +169,7 @@ CartesianPeaks Planner::cartesian_peaks(const ThrowTrajectory& tr, double t0, do
       note(t, jk.head<3>().norm(), lim_.cart_j, 3);
       note(t, jk.tail<3>().norm(), lim_.rot_j, 3);
     }
-    if (stop_at_violation && pk.worst_ratio > 1) break;
+    if (stop_at_violation && pk.worst_ratio > kRatioMax) break;
   }
   return pk;
 }
@@ -354,7 +359,7 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
     if (!std::isfinite(q_r[i]) || q_r[i] < lim_.q_min[i] || q_r[i] > lim_.q_max[i])
       throw ValueError("q_release", "release joint position " + jname("q", i) + " = " + num(q_r[i]) +
                         " rad is outside its limits [" + num(lim_.q_min[i]) + ", " + num(lim_.q_max[i]) + "] rad");
-    if (!std::isfinite(dq_r[i]) || std::abs(dq_r[i]) > lim_.dq_max[i])
+    if (!std::isfinite(dq_r[i]) || !within_limit(dq_r[i], lim_.dq_max[i]))
       throw ValueError("dq_release", "release joint velocity " + jname("dq", i) + " = " + num(dq_r[i]) +
                         " rad/s exceeds its limit " + num(lim_.dq_max[i]) + " rad/s");
   }
@@ -363,10 +368,10 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
   chain_.jacobian(q_r.data(), p, J);
   const Eigen::Matrix<double, 6, 1> tw = J * dq_r;
   if (opt_.cartesian) {
-    if (tw.head<3>().norm() > lim_.cart_v)
+    if (!within_limit(tw.head<3>().norm(), lim_.cart_v))
       throw no_solution("release tip speed " + num(tw.head<3>().norm()) + " m/s exceeds the Cartesian limit " +
                         num(lim_.cart_v) + " m/s");
-    if (tw.tail<3>().norm() > lim_.rot_v)
+    if (!within_limit(tw.tail<3>().norm(), lim_.rot_v))
       throw no_solution("release tip rotation speed " + num(tw.tail<3>().norm()) +
                         " rad/s exceeds the Cartesian limit " + num(lim_.rot_v) + " rad/s");
   }
@@ -392,11 +397,11 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
     for (const bool approach : {true, false}) {
       CartesianPeaks& kept = approach ? peaks_app : peaks_brk;  // the passing fine-step scan
       kept = phase(tr, approach, opt_.cart_step);
-      if (kept.worst_ratio <= 1) continue;
+      if (kept.worst_ratio <= kRatioMax) continue;
       const CartesianPeaks first = phase(tr, approach, coarse);
       const auto ok_at = [&](double s, double step) {
         return phase(build(lim_, opt_, start, q_r, dq_r, approach ? s : sa, approach ? sb : s), approach, step)
-                   .worst_ratio <= 1;
+                   .worst_ratio <= kRatioMax;
       };
       const auto ok = [&](double s) { return ok_at(s, coarse); };
       double hi = 1, lo = std::min(0.999, std::pow(std::max(first.worst_ratio, 1.0), -1.0 / first.worst_order));
@@ -424,7 +429,7 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
       const auto ok_fine = [&](double s) {
         kept = phase(build(lim_, opt_, start, q_r, dq_r, approach ? s : sa, approach ? sb : s), approach,
                      opt_.cart_step);
-        return kept.worst_ratio <= 1;
+        return kept.worst_ratio <= kRatioMax;
       };
       for (int k = 0; !ok_fine(lo); ++k, lo *= 0.995)
         if (k == 200 || lo < 1.0 / 64)

@@ -46,7 +46,8 @@ struct TrialResult {
 //! The trial settings of (throw, trial) under `o` (deterministic in seed, throw and trial).
 TrialSettings trial_settings(const BatchOptions& o, std::size_t index, int trial);
 
-//! Simulates every record (targets[i] is record i's box) `o.trials` times; `done(n)` is called
+//! Simulates every record (targets[i] is record i's box) `o.trials` times; a record whose target
+//! is not finite (its box could not be placed) is skipped and has no results. `done(n)` is called
 //! after each finished task (from any thread). Results in (record, trial) order.
 std::vector<TrialResult> run_batch(const SimModel& model, const RobotModel& robot,
                                    const std::vector<trajectory::TrajectoryRecord>& records,
@@ -57,7 +58,7 @@ std::vector<TrialResult> run_batch(const SimModel& model, const RobotModel& robo
 struct BatchSummary {
   long trials = 0, in_box = 0, crossed = 0;
   double median_error = 0, p95_error = 0, max_error = 0;  //!< landing error at the target height [m]
-  std::vector<double> rate;  //!< per throw: share of its trials in the box
+  std::vector<double> rate;  //!< per throw: share of its trials in the box (NaN: not simulated)
 };
 //! `rate[i]` is record i's (index first_index + i).
 BatchSummary summarize(const std::vector<TrialResult>& results, std::size_t throws, std::size_t first_index = 0);
