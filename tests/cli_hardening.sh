@@ -102,6 +102,9 @@ expect 2 "hedgehog-build: -o: '.*panda.limits' is the --limits input" hedgehog-b
 expect 2 "flip-solve: -o: '.*panda.urdf' is the --robot input" flip-solve --q $Q -o "$THROWKIT_SHARE/robots/panda.urdf"
 expect 2 "bottle-sim: --trajectory and -o both write to 'b.csv'" bottle-sim --t-end 0.1 --trajectory b.csv -o b.csv
 for f in t hh ts tr; do cmp -s "$W/$f".* "$W/${f}0".* || fail "an input was changed: $f"; done
+# throw-sim estimates its rows' memory before allocating them.
+expect 2 'throw-sim: --max-memory: 1 throws x 1000000 trials with a trace need about [0-9.]* GiB of memory, above the memory limit 4.0 GiB' \
+  throw-sim -i "$W/tr.tkb" --target 1.2,0,0 --trials 1000000 --trace t.csv
 # An empty output name is a command-line error in every tool, never stdout or "not given".
 for cmd in "brt-gen" "hedgehog-build" "flip-solve --q $Q" "bottle-sim" "tk-dump $T/b.tkb states" \
            "hedgehog-query --hedgehog $W/hh.tkb --brt $T/b.tkb --target 1,0.4,0" "throw-traj -i $W/ts.tkb" "throw-sim -i $W/tr.tkb"; do

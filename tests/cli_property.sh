@@ -195,11 +195,11 @@ ts_good=("--target 1.2,0,0" "--box-size 0.3,0.3,0.1" "--ground-z -0.6" "--radius
   "--friction 0.5,0.005,0.0001" "--solref 0.02,1" "--solimp 0.9,0.95,0.001" "--condim 1" "--timestep 0.002"
   "--finger-speed 0.1" "--gripper-delay 0.01" "--release-delay 0.01" "--speed-scale 0.9" "--trials 2"
   "--release-jitter 0.005" "--speed-noise 0.01" "--seed 3" "--trace tr.csv" "--format jsonl" "--threads 1"
-  "--throw 0" "-o s.tkb" "--tip @TIP" "--quiet" "--output s2.csv")
+  "--throw 0" "-o s.tkb" "--max-memory 64M" "--tip @TIP" "--quiet" "--output s2.csv")
 ts_bad=("--radius 0" "--radius 0.05" "--mass -1" "--friction 1,2" "--condim 2" "--timestep 0" "--timestep 0.1"
   "--finger-speed 0" "--gripper-delay -1" "--release-delay 2" "--speed-scale 0" "--speed-scale 2" "--trials 0"
   "--release-jitter -1" "--seed -1" "--format xml" "--throw 5" "--target 0,0.05,0" "--ground-z 1"
-  "--box-size 0,1,1")
+  "--box-size 0,1,1" "--max-memory 1" "--max-memory 0")
 ROWS_ON_1=1  # its rows are written whether or not the ball ends in the box
 for ((i = 0; i < CASES; ++i)); do
   args=(--input "$T/st.tkb" --target 1.2,0,0 --timestep 0.004 -q -o s.csv)

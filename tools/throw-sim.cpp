@@ -67,7 +67,9 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "      --seed N             random seed of the trials [1]\n"
       "      --trace FILE         CSV of the ball's path at every step (throw, trial, t, x..vz, held,\n"
       "                           planned point-mass flight plan_x..plan_z) [none]\n"
-      "      --format F           csv or jsonl [csv]\n",
+      "      --format F           csv or jsonl [csv]\n"
+      "      --max-memory SIZE    refuse a batch whose rows (and --trace) would need more than SIZE\n"
+      "                           (K, M, G) [4G]\n",
       out);
   cli::RobotOptions::help(out);
   cli::ThreadsOption::help(out);
@@ -98,7 +100,7 @@ Eigen::Vector3d vec3(const std::string& flag, const std::string& text) {
 int body(int argc, char** argv) {
   enum {
     kThrow = 1000, kTarget, kBox, kGround, kRadius, kMass, kFriction, kSolref, kSolimp, kCondim, kStep,
-    kFingerSpeed, kGripperDelay, kReleaseDelay, kSpeedScale, kTrials, kJitter, kNoise, kSeed, kTrace, kFormat
+    kFingerSpeed, kGripperDelay, kReleaseDelay, kSpeedScale, kTrials, kJitter, kNoise, kSeed, kTrace, kFormat, kMaxMem
   };
   cli::RobotOptions robot_opts;
   cli::ThreadsOption threads_opt;
@@ -117,12 +119,14 @@ int body(int argc, char** argv) {
        {"release-delay", required_argument, kReleaseDelay}, {"speed-scale", required_argument, kSpeedScale},
        {"trials", required_argument, kTrials},     {"release-jitter", required_argument, kJitter},
        {"speed-noise", required_argument, kNoise}, {"seed", required_argument, kSeed},
-       {"trace", required_argument, kTrace},       {"format", required_argument, kFormat}},
+       {"trace", required_argument, kTrace},       {"format", required_argument, kFormat},
+       {"max-memory", required_argument, kMaxMem}},
       {&robot_opts, &threads_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); }, "i:");
 
   std::string input, trace;
   long only = -1;
   bool have_target = false, have_ground = false;
+  uint64_t max_memory = 4ULL << 30;
   Eigen::Vector3d target_override = Eigen::Vector3d::Zero();
   sim::SceneSpec spec;
   sim::BatchOptions bo;
@@ -163,6 +167,7 @@ int body(int argc, char** argv) {
       case kSeed: bo.seed = static_cast<uint64_t>(cli::parse_int("--seed", arg, 0, 1L << 62)); break;
       case kTrace: trace = cli::output_path("--trace", arg); break;
       case kFormat: format = kFormats.parse("--format", arg); break;
+      case kMaxMem: max_memory = cli::parse_size("--max-memory", arg); break;
     }
   }
   if (args.done()) return 0;
@@ -235,6 +240,11 @@ int body(int argc, char** argv) {
     return Eigen::Vector3d(1, 0, 0);
   }();
 
+  const double need = sim::batch_memory(file.records, bo, spec.timestep);
+  if (!(need <= static_cast<double>(max_memory)))
+    throw usage_error("--max-memory: " + std::to_string(file.records.size()) + " throws x " + std::to_string(bo.trials) +
+                      " trials" + (bo.trace ? " with a trace" : "") + " need about " + cli::human_bytes(need) +
+                      " of memory, above the memory limit " + cli::human_bytes(static_cast<double>(max_memory)));
   const sim::SimModel model(robot, spec, first_target);
   throwkit::Progress progress("throw-sim", !std_opts.quiet && throwkit::stderr_is_terminal());
   progress.start("simulating", (file.records.size() - static_cast<std::size_t>(skipped)) * static_cast<uint64_t>(bo.trials));

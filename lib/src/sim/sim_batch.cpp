@@ -60,6 +60,19 @@ TrialSettings trial_settings(const BatchOptions& o, std::size_t index, int trial
   return s;
 }
 
+double batch_memory(const std::vector<trajectory::TrajectoryRecord>& records, const BatchOptions& o, double timestep) {
+  const double trials = static_cast<double>(o.trials);
+  double bytes = static_cast<double>(records.size()) * trials * static_cast<double>(sizeof(TrialResult));
+  if (o.trace) {
+    // a noisy playback rate can be slower than speed_scale: 5 standard deviations of it
+    const double rate = std::max(1e-3, o.speed_scale * (1 - 5 * o.speed_noise));
+    const double shift = std::abs(o.release_delay) + 5 * o.release_jitter + o.gripper_delay + StopRule{}.max_time;
+    for (const trajectory::TrajectoryRecord& r : records)
+      bytes += trials * ((r.tr.t_end / rate + shift) / timestep + 1) * static_cast<double>(sizeof(TracePoint));
+  }
+  return bytes;
+}
+
 std::vector<TrialResult> run_batch(const SimModel& model, const RobotModel& robot,
                                    const std::vector<trajectory::TrajectoryRecord>& records,
                                    const std::vector<Eigen::Vector3d>& targets, const BatchOptions& o,

@@ -54,6 +54,11 @@ std::vector<TrialResult> run_batch(const SimModel& model, const RobotModel& robo
                                    const std::vector<Eigen::Vector3d>& targets, const BatchOptions& o,
                                    const std::function<void(uint64_t)>& done = {});
 
+//! Memory the results of run_batch need [bytes], before it allocates them: a row per (throw,
+//! trial) and, with o.trace, every step of each run (at most the run's own bound, (t_end /
+//! playback rate + |command shift| + gripper delay + StopRule::max_time) / timestep + 1 steps).
+double batch_memory(const std::vector<trajectory::TrajectoryRecord>& records, const BatchOptions& o, double timestep);
+
 //! Success statistics of a batch.
 struct BatchSummary {
   long trials = 0, in_box = 0, crossed = 0;
