@@ -22,18 +22,16 @@ root=$(cd "$here/.." && pwd)
 BIN=${BIN:-$root/build/bin}
 die() { echo "flip-grid-shard.sh: $*" >&2; exit 2; }
 
+. "$here/merge-row-shards.sh"  # parse_shard, shard_bounds, merge_row_shards
 if [ "${1:-}" = --merge ]; then
   shift
-  . "$here/merge-row-shards.sh"
   merge_row_shards "$@"
   exit 0
 fi
 
 [ $# -ge 2 ] || die "usage: flip-grid-shard.sh K/N OUT.csv FLIP_SOLVE_OPTIONS... | --merge OUT.csv S1.csv ..."
 shard=$1 out=$2; shift 2
-[[ $shard =~ ^([1-9][0-9]*)/([1-9][0-9]*)$ ]] || die "shard '$shard' is not K/N"
-K=${BASH_REMATCH[1]} N=${BASH_REMATCH[2]}
-[ "$K" -le "$N" ] || die "shard $K/$N: K > N"
+parse_shard "$shard"
 
 # Take --grid, --grid-step, --base-q and the robot out of the options; pass the rest on.
 grid="" step=0.1 base="" urdf=$root/share/robots/panda.urdf rest=()

@@ -20,18 +20,16 @@ root=$(cd "$here/.." && pwd)
 BIN=${BIN:-$root/build/bin}
 die() { echo "query-shard.sh: $*" >&2; exit 2; }
 
+. "$here/merge-row-shards.sh"  # parse_shard, shard_bounds, merge_row_shards
 if [ "${1:-}" = --merge ]; then
   shift
-  . "$here/merge-row-shards.sh"
   merge_row_shards "$@"
   exit 0
 fi
 
 [ $# -ge 3 ] || die "usage: query-shard.sh K/N OUT.csv TARGETS HEDGEHOG_QUERY_OPTIONS... | --merge OUT.csv S1.csv ..."
 shard=$1 out=$2 targets=$3; shift 3
-[[ $shard =~ ^([1-9][0-9]*)/([1-9][0-9]*)$ ]] || die "shard '$shard' is not K/N"
-K=${BASH_REMATCH[1]} N=${BASH_REMATCH[2]}
-[ "$K" -le "$N" ] || die "shard $K/$N: K > N"
+parse_shard "$shard"
 [ -r "$targets" ] && [ ! -d "$targets" ] || die "cannot read targets file $targets"
 for a in "$@"; do
   case $a in
@@ -41,7 +39,7 @@ for a in "$@"; do
 done
 
 L=$(awk 'END { print NR }' "$targets")
-a=$(( (K - 1) * L / N )) b=$(( K * L / N ))
+shard_bounds "$L"
 tmp="$out.tmp.$$"
 part="$out.part.$$"
 trap 'rm -f "$tmp" "$part"' EXIT

@@ -106,8 +106,9 @@ grep -q '^throw-sim: throw 1 (row 1): skipped: box of outer size 0.29 x 0.29 m a
   fail "skipped throw: $(cat "$T/err")"
 grep -q '1 of 1 trials in the box .*, 1 throws skipped (box refused)' "$T/err" || fail "skip summary: $(tail -1 "$T/err")"
 [ "$(cut -d, -f1 "$T/s2.csv" | sed 1d | tr '\n' ' ')" = "0 " ] || fail "skipped throw has rows: $(cut -d, -f1 "$T/s2.csv")"
-run 2 -i "$T/traj2.tkb" --throw 1
-one_line "every box refused" "every throw's box was refused (1), the first: box of outer size"
+run 1 -i "$T/traj2.tkb" --throw 1 -q -o "$T/s3.csv"
+one_line "every box refused" "nothing simulated: every throw's box was refused (1), the first: box of outer size"
+[ "$(wc -l <"$T/s3.csv")" -eq 1 ] || fail "every box refused: want the header alone, got $(cat "$T/s3.csv")"
 run 2 -i "$T/traj.tkb" --ground-z 0.1
 one_line "ground above the base" "--ground-z: ground height must not be above the robot base"
 run 2 -i "$T/traj.tkb" --ground-z -0.1 --target 1,0,0

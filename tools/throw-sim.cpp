@@ -44,6 +44,8 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "\n"
       "  -i, --input FILE         TRAJECTORY .tkb (targets from its THROWSET rows)\n"
       "      --throw K            only the K-th throw of the file (0-based) [every throw]\n"
+      "      --throws A:B         only throws A to B-1 of the file (a shard; rows as in the whole\n"
+      "                           run, scripts/sim-shard.sh) [every throw]\n"
       "      --target X,Y,Z       box target for every throw [m] [the file's target]\n"
       "      --box-size X,Y,H     inner box size; the floor is H below the target [0.25,0.25,0.15]\n"
       "      --ground-z Z         ground height [m] [0.1 m below the lowest box floor, at most 0]\n"
@@ -81,9 +83,9 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "\n"
       "Exit status: 0 every throw simulated, at least one trial in the box; 1 simulated, but no trial\n"
       "ended in the box (the rows are written); 2 bad command line (unknown option, malformed number,\n"
-      "a --target box that intersects the robot base or reaches below the ground, every throw's own\n"
-      "box refused, --throw past the end; in a batch a throw whose own box is refused is skipped with\n"
-      "its reason on stderr and the others run); 3 bad\n"
+      "a --target box that intersects the robot base or reaches below the ground, --throw past the\n"
+      "end; in a batch a throw whose own box is refused is skipped with its reason on stderr, and\n"
+      "when every box is refused it is exit 1 with no rows); 3 bad\n"
       "input file (not a TRAJECTORY, planned for another robot, a trajectory outside the joint\n"
       "limits, a throw without a target and no --target); 4 write or internal failure.\n"
       "\n"
@@ -99,7 +101,7 @@ Eigen::Vector3d vec3(const std::string& flag, const std::string& text) {
 
 int body(int argc, char** argv) {
   enum {
-    kThrow = 1000, kTarget, kBox, kGround, kRadius, kMass, kFriction, kSolref, kSolimp, kCondim, kStep,
+    kThrow = 1000, kThrows, kTarget, kBox, kGround, kRadius, kMass, kFriction, kSolref, kSolimp, kCondim, kStep,
     kFingerSpeed, kGripperDelay, kReleaseDelay, kSpeedScale, kTrials, kJitter, kNoise, kSeed, kTrace, kFormat, kMaxMem
   };
   cli::RobotOptions robot_opts;
@@ -110,6 +112,7 @@ int body(int argc, char** argv) {
   cli::OptionParser args(
       "throw-sim",
       {{"input", required_argument, 'i'},          {"throw", required_argument, kThrow},
+       {"throws", required_argument, kThrows},
        {"target", required_argument, kTarget},     {"box-size", required_argument, kBox},
        {"ground-z", required_argument, kGround},   {"radius", required_argument, kRadius},
        {"mass", required_argument, kMass},         {"friction", required_argument, kFriction},
@@ -124,7 +127,7 @@ int body(int argc, char** argv) {
       {&robot_opts, &threads_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); }, "i:");
 
   std::string input, trace;
-  long only = -1;
+  long only = -1, range_a = -1, range_b = -1;
   bool have_target = false, have_ground = false;
   uint64_t max_memory = 4ULL << 30;
   Eigen::Vector3d target_override = Eigen::Vector3d::Zero();
@@ -137,6 +140,14 @@ int body(int argc, char** argv) {
     switch (c) {
       case 'i': input = arg; break;
       case kThrow: only = cli::parse_int("--throw", arg, 0, 1L << 40); break;
+      case kThrows: {
+        const auto colon = arg.find(':');
+        if (colon == std::string::npos) throw usage_error("--throws: '" + arg + "' is not A:B");
+        range_a = cli::parse_int("--throws", arg.substr(0, colon), 0, 1L << 40);
+        range_b = cli::parse_int("--throws", arg.substr(colon + 1), 0, 1L << 40);
+        if (range_b < range_a) throw usage_error("--throws: B is below A in '" + arg + "'");
+        break;
+      }
       case kTarget:
         target_override = vec3("--target", arg);
         have_target = true;
@@ -186,6 +197,23 @@ int body(int argc, char** argv) {
   cli::check_outputs({{"-o", output}, {"--trace", trace}},
                      {{"-i", input}, {"--robot", robot.urdf_path()}, {"--limits", setup.limits_path}});
   tj::TrajectoryFile file = tj::read_trajectory_file(input);
+  // The default ground is below the lowest box of the whole file, so that a throw simulated alone
+  // (--throw, --throws) meets the same ground as in the whole run and gets the same row.
+  double lowest = have_target ? target_override.z() : 0;
+  for (std::size_t k = 0; k < file.records.size() && !have_target; ++k)
+    if (std::isfinite(file.records[k].target.z()))
+      lowest = k == 0 ? file.records[k].target.z() : std::min(lowest, file.records[k].target.z());
+  if (only >= 0 && range_a >= 0) throw usage_error("--throws: give --throw K or --throws A:B, not both");
+  if (range_a >= 0) {
+    const long count = static_cast<long>(file.records.size());
+    if (range_b > count)
+      throw usage_error("--throws: " + std::to_string(range_a) + ":" + std::to_string(range_b) +
+                        " goes past the last throw (" + std::to_string(count) + " throws)");
+    if (range_a == range_b) throw usage_error("--throws: " + std::to_string(range_a) + ":" + std::to_string(range_b) + " is empty");
+    file.records.erase(file.records.begin() + range_b, file.records.end());
+    file.records.erase(file.records.begin(), file.records.begin() + range_a);
+    bo.first_index = static_cast<std::size_t>(range_a);
+  }
   if (only >= 0) {
     if (only >= static_cast<long>(file.records.size()))
       throw usage_error("--throw: throw " + std::to_string(only) + " is past the last throw (" +
@@ -199,13 +227,11 @@ int body(int argc, char** argv) {
   sim::check_trajectory_for_robot(file, robot, input, 1e-3);
 
   std::vector<Eigen::Vector3d> targets;
-  double lowest = 0;
   for (std::size_t k = 0; k < file.records.size(); ++k) {
     const Eigen::Vector3d t = have_target ? target_override : file.records[k].target;
     if (!t.allFinite())
       throw throwkit::file_error(input, "throw " + std::to_string(k) +
                                             " has no target (planned from --q/--dq); give --target X,Y,Z");
-    lowest = k == 0 ? t.z() : std::min(lowest, t.z());
     targets.push_back(t);
   }
   if (!have_ground) spec.ground_z = sim::default_ground_z(lowest, spec.box);
@@ -230,8 +256,9 @@ int body(int argc, char** argv) {
       ++skipped;
     }
   }
-  if (skipped > 0 && skipped == static_cast<long>(targets.size()))
-    throw usage_error("every throw's box was refused (" + std::to_string(skipped) + "), the first: " + first_reason);
+  // Every box refused: nothing to simulate, the rows (none) are still written and it is exit 1,
+  // like a batch with no trial in the box (a shard of refused throws is a normal shard).
+  const bool none_left = skipped == static_cast<long>(targets.size());
   if (!std_opts.quiet)
     for (const std::string& line : skip_lines) std::fprintf(stderr, "%s\n", line.c_str());
   const Eigen::Vector3d first_target = [&] {
@@ -294,7 +321,11 @@ int body(int argc, char** argv) {
                  skipped ? (", " + std::to_string(skipped) + " throws skipped (box refused)").c_str() : "");
   }
   if (s.in_box > 0) return 0;
-  if (std_opts.quiet) std::fprintf(stderr, "throw-sim: none of %ld trials ended in the box\n", s.trials);
+  if (none_left)
+    std::fprintf(stderr, "throw-sim: nothing simulated: every throw's box was refused (%ld), the first: %s\n", skipped,
+                 first_reason.c_str());
+  else if (std_opts.quiet)
+    std::fprintf(stderr, "throw-sim: none of %ld trials ended in the box\n", s.trials);
   return static_cast<int>(throwkit::Exit::no_solution);
 }
 
