@@ -136,7 +136,7 @@ add_test(NAME cli_plot_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_plot
          ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}/share ${PROJECT_SOURCE_DIR}/scripts)
 # Progress bars on a terminal only (a pseudo-terminal from `script`), one shared implementation.
 throwkit_cli_test(cli_progress cli_progress.sh)
-set_tests_properties(cli_progress PROPERTIES TIMEOUT 300)
+set_tests_properties(cli_progress PROPERTIES TIMEOUT 600)
 # The installed tree (issue 13): cmake --install into a temporary prefix, a downstream project
 # with find_package(throwkit) and with pkg-config, man pages, bash completion.
 add_test(NAME install_tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_tree.sh ${PROJECT_BINARY_DIR}

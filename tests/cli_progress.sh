@@ -54,13 +54,16 @@ check_bar hedgehog-build "(binning|directions)" hb
 
 # hedgehog-query: a batch of targets against the drag BRT (each target a few ms in Release, far
 # more under the sanitizers); the rows are the same with and without the bar. The batch is sized
-# from a timed 20-target run so that it lasts about 2.5 s (over the bar's 1 s delay) on any build.
-targets() { awk -v n="$1" 'BEGIN { for (i = 0; i < n; i++) printf "%.3f %.3f %.3f\n", 0.6 + (i % 20) * 0.05, -0.5 + int(i / 20) * 0.03, -0.3 }'; }
+# from a 20-target probe's own planning time (--stats: the batch alone, not the start-up and file
+# loading, which dominate under the sanitizers) so that it plans for about 2.5 s, over the bar's
+# 1 s delay, on any build. The targets repeat the probe's, so each costs what the probe measured.
+targets() { awk -v n="$1" 'BEGIN { for (i = 0; i < n; i++) printf "%.3f %.3f %.3f\n", 0.6 + (i % 20) * 0.05, -0.5, -0.3 }'; }
 targets 20 >probe.txt
-t0=$(date +%s%N)
-"$bin/hedgehog-query" --hedgehog hb.tkb --brt brt.tkb --targets probe.txt -q -o probe.csv || fail "hedgehog-query probe: exit $?"
-ms_per_target=$(( ($(date +%s%N) - t0) / 20000000 + 1 ))
-n=$(( 2500 / ms_per_target )); [ $n -lt 20 ] && n=20; [ $n -gt 600 ] && n=600
+"$bin/hedgehog-query" --hedgehog hb.tkb --brt brt.tkb --targets probe.txt --stats -q -o probe.csv 2>probe.err ||
+  fail "hedgehog-query probe: exit $? ($(cat probe.err))"
+us_per_target=$(sed -nE 's/.* = ([0-9.]+) us per target;.*/\1/p' probe.err)
+[ -n "$us_per_target" ] || { fail "no batch time in the probe's --stats: $(cat probe.err)"; us_per_target=1000; }
+n=$(awk -v u="$us_per_target" 'BEGIN { n = int(2.5e6 / u) + 1; if (n < 20) n = 20; if (n > 20000) n = 20000; print n }')
 targets $n >targets.txt
 on_tty hq "$bin/hedgehog-query" --hedgehog hb.tkb --brt brt.tkb --targets targets.txt -o hq.csv ||
   fail "hedgehog-query on a terminal: exit $?"
