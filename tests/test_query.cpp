@@ -277,6 +277,39 @@ TEST_F(QueryTest, EveryThrowLandsWithin1mmByAnIndependentPath) {
   EXPECT_GT(throws, reached);
 }
 
+// With the Cartesian caps: every throw keeps the tip speed and rotation rate within them, by
+// KDL's Jacobian, and lands within 1 mm; some need the rotation-boxed LP (a component of the
+// angular velocity on the box's face cap/sqrt(3)) and some candidates are refused by it.
+TEST_F(QueryTest, CappedThrowsKeepBothCapsByAnIndependentPath) {
+  query::ThrowLimits lim = limits();
+  lim.speed_cap = 1.7;
+  lim.rotation_cap = 2.5;
+  auto q = query::ThrowQuery(fixed_->view, *brt_, panda().robot, lim, query::QueryOptions());
+  const KDL::Chain& chain = panda().robot.chain();
+  int reached = 0, on_box_face = 0, refused = 0;
+  for (const auto& t : random_targets(150, 31)) {
+    const auto r = q.plan(t);
+    refused += r.drops[static_cast<int>(query::Drop::rotation_speed)];
+    if (r.status != query::Status::ok) continue;
+    ++reached;
+    const auto& th = r.throws[0];
+    EXPECT_LE(own_landing_error(th, t, 9.81, 0), 1e-3) << t.transpose();
+    KDL::JntArray qk(chain.getNrOfJoints());
+    for (unsigned i = 0; i < qk.rows(); ++i) qk(i) = th.q(i);
+    KDL::Jacobian J(chain.getNrOfJoints());
+    KDL::ChainJntToJacSolver(chain).JntToJac(qk, J);
+    Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();
+    for (unsigned i = 0; i < qk.rows(); ++i)
+      for (int k = 0; k < 6; ++k) twist(k) += J(k, i) * th.dq(i);
+    EXPECT_LE(twist.head<3>().norm(), 1.7 * (1 + 1e-9)) << t.transpose();
+    EXPECT_LE(twist.tail<3>().norm(), 2.5 * (1 + 1e-9)) << t.transpose();
+    if (std::fabs(twist.tail<3>().cwiseAbs().maxCoeff() - 2.5 / std::sqrt(3.0)) < 1e-9) ++on_box_face;
+  }
+  EXPECT_GT(reached, 10);
+  EXPECT_GT(on_box_face, 0) << "no throw needed the rotation-boxed LP: the test does not exercise it";
+  EXPECT_GT(refused, 0) << "no candidate was refused by the rotation cap";
+}
+
 TEST_F(QueryTest, DragThrowsLandWithin1mm) {
   const brt::BrtFile drag = brt_file(0.1, "brt_drag.tkb");
   auto q = make_query(*fixed_, drag, Method::expanded);

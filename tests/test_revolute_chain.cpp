@@ -68,6 +68,12 @@ void compare_with_kdl(const KDL::Chain& kc) {
     rc.jacobian(q.data.data(), p, mine);
     rc.linear_jacobian(q.data.data(), p2, Jv);
     const Rigid T = rc.pose(q.data.data());
+    Rigid tip;
+    Eigen::Matrix<double, 6, Eigen::Dynamic> mine2;
+    rc.jacobian(q.data.data(), tip, mine2);  // pose and Jacobian in one pass: the same numbers
+    worst = std::max(worst, (tip.R - T.R).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (tip.t - p).cwiseAbs().maxCoeff());
+    worst = std::max(worst, (mine2 - mine).cwiseAbs().maxCoeff());
     for (int r = 0; r < 3; ++r) {
       worst = std::max(worst, std::abs(p(r) - F.p(r)));
       worst = std::max(worst, std::abs(p2(r) - F.p(r)));

@@ -63,19 +63,22 @@ struct ThrowSolver::Impl {
   Eigen::Vector2d axis;
   int n;
   FullSpeedLp speed_lp;
-  LpSimplex box_lp;
-  LpProblem box;
+  LpSimplex box_lp, feasible_lp;
+  LpProblem box, feasible;  // min-peak LP with the angular velocity boxed; its constraints alone
+  LpBasis feasible_basis, box_basis;
   // Multipliers that proved recent rotation-capped problems infeasible: most of them are, and
   // checking an old proof (one Aᵀy) is far cheaper than the simplex run that finds a new one.
+  // They are proofs for `feasible` (the constraints without the peak rows).
   static constexpr int kProofs = 4;
   Eigen::VectorXd proofs[kProofs];
   int next_proof = 0;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> J;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J0;  // Jacobian at the aimed configuration (joint 7 not turned)
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J;   // Jacobian at the release configuration
   Eigen::VectorXd q, qr, dq, bound, neg_bound;  // solve()'s scratch, sized once
 
   Impl(const RevoluteChain& c, const ThrowLimits& l, const flight::Model& f, const Eigen::Vector2d& a)
       : chain(c), lim(l), flight(f), axis(a), n(c.dof()), speed_lp(c.dof()), box_lp(9 + 2 * c.dof(), c.dof() + 1),
-        box(9 + 2 * c.dof(), c.dof() + 1), J(6, c.dof()), q(c.dof()), qr(c.dof()), dq(c.dof()), bound(c.dof()),
+        feasible_lp(9, c.dof()), box(9 + 2 * c.dof(), c.dof() + 1), feasible(9, c.dof()), J0(6, c.dof()), J(6, c.dof()), q(c.dof()), qr(c.dof()), dq(c.dof()), bound(c.dof()),
         neg_bound(c.dof()) {
     // Min-peak LP with the angular velocity boxed: x = (dq, t), max -t.
     box.sense.assign(box.rows(), RowSense::le);
@@ -87,6 +90,19 @@ struct ThrowSolver::Impl {
     }
     box.c.setZero();
     box.c(n) = -1;
+    feasible.sense.assign(box.sense.begin(), box.sense.begin() + 9);
+    feasible.c.setZero();
+  }
+
+  // Turns joint 1 by `angle` in a pose and Jacobian computed before the turn: everything after
+  // joint 1 turns rigidly about its axis, so both are rotated rather than recomputed.
+  void turn_joint1(double angle, Rigid& pose, Eigen::Matrix<double, 6, Eigen::Dynamic>& Jq) const {
+    const Rigid& base = chain.links()[0];
+    const Eigen::Matrix3d A = Eigen::AngleAxisd(angle, base.R.col(2)).toRotationMatrix();
+    pose.R = A * pose.R;
+    pose.t = base.t + A * (pose.t - base.t);
+    Jq.topRows<3>() = A * Jq.topRows<3>();
+    Jq.bottomRows<3>() = A * Jq.bottomRows<3>();
   }
 
   // Fastest tip speed s* along unit u within |dq| <= bound, and a dq* reaching it: the
@@ -114,7 +130,9 @@ struct ThrowSolver::Impl {
 
   // Joint velocity with the lowest peak ratio that moves the tip at `vel` with |w| <= cap
   // (each component within cap / sqrt(3), an inner box of the ball) and |dq| <= bound, into
-  // dq. False when none.
+  // dq. False when none. Most of these problems are infeasible: a small LP of the constraints
+  // alone (9 rows, no peak variable) decides that first, and only a feasible one gets the
+  // min-peak LP (9 + 2n rows).
   bool boxed_dq(const Eigen::Vector3d& vel) {
     const double b = lim.rotation_cap / std::sqrt(3.0);
     box.lower.head(n) = -bound;  // sized n + 1 at construction: no allocation per call
@@ -128,13 +146,28 @@ struct ThrowSolver::Impl {
       }
       box.b(k) = vel(k), box.b(3 + k) = b, box.b(6 + k) = -b;
     }
+    feasible.A = box.A.topLeftCorner(9, n);
+    feasible.b = box.b.head(9);
+    feasible.lower = -bound;
+    feasible.upper = bound;
     for (const auto& y : proofs)
-      if (y.size() && proves_infeasible(box, y)) return false;
-    const LpResult r = box_lp.solve(box, true);  // same shape every call: warm start
-    if (r.status == LpStatus::infeasible && proves_infeasible(box, box_lp.duals())) {
-      proofs[next_proof] = box_lp.duals();
+      if (y.size() && proves_infeasible(feasible, y)) return false;
+    const LpResult f = feasible_lp.solve(feasible, true);  // same shape every call: warm start
+    if (f.status == LpStatus::infeasible && proves_infeasible(feasible, feasible_lp.duals())) {
+      proofs[next_proof] = feasible_lp.duals();
       next_proof = (next_proof + 1) % kProofs;
     }
+    if (f.status != LpStatus::optimal) return false;
+    // Start the min-peak LP at that feasible point with t = 1: the same basis plus the peak
+    // rows' logicals (|dq_i| <= bound_i <= dq_max_i, so they are feasible), no phase 1.
+    feasible_lp.get_basis(feasible_basis);
+    box_basis.rows = box.rows(), box_basis.cols = box.cols();
+    box_basis.status.assign(box.cols() + box.rows(), VarStatus::basic);
+    for (int i = 0; i < n; ++i) box_basis.status[i] = feasible_basis.status[i];
+    box_basis.status[n] = VarStatus::at_upper;
+    for (int k = 0; k < 9; ++k) box_basis.status[n + 1 + k] = feasible_basis.status[n + k];
+    box_lp.set_basis(box_basis);
+    const LpResult r = box_lp.solve(box, true);
     if (r.status != LpStatus::optimal) return false;
     dq = box_lp.x().head(n);
     return true;
@@ -149,6 +182,7 @@ ThrowSolver::~ThrowSolver() = default;
 void ThrowSolver::forget() {
   Impl& m = *impl_;
   m.box_lp.reset();
+  m.feasible_lp.reset();
   m.speed_lp.reset();
   for (auto& y : m.proofs) y.resize(0);
   m.next_proof = 0;
@@ -227,7 +261,11 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
   const int n = m.n;
   Eigen::VectorXd& q = m.q;
   q = Eigen::Map<const Eigen::VectorXd>(q_in, n);
-  const Eigen::Vector3d p0 = m.chain.position(q.data());
+  // One pass of forward kinematics gives the pose and the Jacobian; the turns of joints 1 and 7
+  // below update them instead of recomputing.
+  Rigid pose;
+  m.chain.jacobian(q.data(), pose, m.J0);
+  const Eigen::Vector3d p0 = pose.t;
 
   // Joint 1: aim the throw (report §2.2) or keep the configuration (§2.1).
   if (aim == Aim::turn_joint1) {
@@ -248,10 +286,15 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
       }
       q1 = alt;
     }
-    q(0) = std::clamp(q1, m.lim.q_min(0), m.lim.q_max(0));
+    q1 = std::clamp(q1, m.lim.q_min(0), m.lim.q_max(0));
+    if (q1 != q(0)) m.turn_joint1(q1 - q(0), pose, m.J0);
+    q(0) = q1;
   }
-  const Rigid pose = m.chain.pose(q.data());
   const Eigen::Vector3d p = pose.t;
+  // Turning joint 7 about its own axis moves nothing else when the tip lies on that axis (the
+  // Panda's flange and hand): the Jacobian then stays J0.
+  const Eigen::Vector3d last_axis = m.J0.block<3, 1>(3, n - 1);
+  const bool tip_on_last_axis = m.J0.block<3, 1>(0, n - 1).norm() <= 1e-12;
   const Eigen::Vector2d w = target.head<2>() - p.head<2>();
   const double r = w.norm(), h = p.z() - target.z();
   const double theta = std::atan2(w.y(), w.x());  // azimuth of the horizontal velocity
@@ -287,9 +330,7 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
     }
     Eigen::VectorXd& qr = m.qr;
     qr = q;
-    Eigen::Vector3d ap, adir;
-    m.chain.joint_axis(q.data(), n - 1, ap, adir);
-    const double dot = adir.dot(pose.R.col(2));
+    const double dot = last_axis.dot(pose.R.col(2));
     if (std::fabs(dot) > kAlignDot && std::hypot(vh.x(), vh.y()) > 1e-12) {
       qr(n - 1) += (dot > 0 ? 1 : -1) * fold_half(std::atan2(vh.y(), vh.x()));
       if (!within(qr(n - 1), m.lim.q_min(n - 1), m.lim.q_max(n - 1))) {
@@ -300,8 +341,12 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
     }
     // Joint velocity: the full speed LP along u gives the fastest s* and its dq*; v / s*
     // scales it to the lowest peak ratio that reaches v.
-    Eigen::Vector3d ptmp;
-    m.chain.jacobian(qr.data(), ptmp, m.J);
+    if (tip_on_last_axis || qr(n - 1) == q(n - 1)) {
+      m.J = m.J0;
+    } else {
+      Eigen::Vector3d ptmp;
+      m.chain.jacobian(qr.data(), ptmp, m.J);
+    }
     const Eigen::Vector3d u = vel / v;
     Eigen::VectorXd& dq = m.dq;
     speed_bound_into(m.lim, qr, m.bound);

@@ -92,7 +92,7 @@ void RevoluteChain::linear_jacobian(const double* q, Eigen::Vector3d& p,
   }
 }
 
-void RevoluteChain::jacobian(const double* q, Eigen::Vector3d& p, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) const {
+void RevoluteChain::jacobian(const double* q, Rigid& tip, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) const {
   const int n = dof();
   J.resize(6, n);
   Rigid T = E_[0];
@@ -101,11 +101,17 @@ void RevoluteChain::jacobian(const double* q, Eigen::Vector3d& p, Eigen::Matrix<
     J.block<3, 1>(0, i) = T.t;  // origin for now
     T = T.rotz(std::cos(q[i]), std::sin(q[i])) * E_[i + 1];
   }
-  p = T.t;
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d z = J.block<3, 1>(3, i), o = J.block<3, 1>(0, i);
-    J.block<3, 1>(0, i) = z.cross(p - o);
+    J.block<3, 1>(0, i) = z.cross(T.t - o);
   }
+  tip = T;
+}
+
+void RevoluteChain::jacobian(const double* q, Eigen::Vector3d& p, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) const {
+  Rigid tip;
+  jacobian(q, tip, J);
+  p = tip.t;
 }
 
 void RevoluteChain::joint_axis(const double* q, int i, Eigen::Vector3d& point, Eigen::Vector3d& dir) const {

@@ -54,6 +54,8 @@ class RevoluteChain {
   void linear_jacobian(const double* q, Eigen::Vector3d& p, Eigen::Matrix<double, 3, Eigen::Dynamic>& Jv) const;
   //! 6 x dof geometric Jacobian (rows 0-2 linear, rows 3-5 angular), as KDL's ChainJntToJacSolver.
   void jacobian(const double* q, Eigen::Vector3d& p, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) const;
+  //! The same with the whole tip pose (one pass: a caller that needs both pays the trig once).
+  void jacobian(const double* q, Rigid& tip, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) const;
   //! Axis of joint i (0-based) at configuration q: a point on it and its unit direction.
   void joint_axis(const double* q, int i, Eigen::Vector3d& point, Eigen::Vector3d& dir) const;
   //! The chain of only the joints flagged in `moving` (size dof()); the others are folded into
