@@ -18,6 +18,8 @@
 #include "throwkit/hedgehog/hedgehog_build.hpp"
 #include "throwkit/hedgehog/hedgehog_file.hpp"
 #include "throwkit/query/throw_query.hpp"
+#include "throwkit/query/throw_solver.hpp"
+#include "throwkit/robot/revolute_chain.hpp"
 #include "throwkit/robot/robot.hpp"
 
 namespace {
@@ -308,6 +310,47 @@ TEST_F(QueryTest, CappedThrowsKeepBothCapsByAnIndependentPath) {
   EXPECT_GT(reached, 10);
   EXPECT_GT(on_box_face, 0) << "no throw needed the rotation-boxed LP: the test does not exercise it";
   EXPECT_GT(refused, 0) << "no candidate was refused by the rotation cap";
+}
+
+// The solver given what the hedgehog already knows of a configuration (its stored tip, its cos
+// and sin) finds the throws it finds computing them itself.
+TEST_F(QueryTest, SolverGivenKnownFactsFindsTheSameThrows) {
+  const RevoluteChain chain = RevoluteChain::from_kdl(panda().robot.chain());
+  query::ThrowLimits lim = limits();
+  lim.speed_cap = 1.7;
+  lim.rotation_cap = 2.5;
+  query::ThrowSolver a(chain, lim, flight::Model{9.81, 0, flight::kDefaultTolerance}, chain.links()[0].t.head<2>());
+  query::ThrowSolver b(chain, lim, flight::Model{9.81, 0, flight::kDefaultTolerance}, chain.links()[0].t.head<2>());
+  const HedgehogView& v = fixed_->view;
+  const int n = v.dof;
+  const auto targets = random_targets(20, 41);
+  int solved = 0, compared = 0;
+  for (int64_t row = 0; row < v.configs_count; row += 7) {
+    const double* q = &v.configs[row * n];
+    query::ConfigFacts known;
+    known.tip = Eigen::Vector3d(v.tip_pos[row * 3], v.tip_pos[row * 3 + 1], v.tip_pos[row * 3 + 2]);
+    std::vector<double> cs(2 * n);
+    for (int i = 0; i < n; ++i) cs[2 * i] = std::cos(q[i]), cs[2 * i + 1] = std::sin(q[i]);
+    known.cos_sin = cs.data();
+    for (const auto& t : targets) {
+      query::Throw ta, tb;
+      query::Drop wa = query::Drop::geometry, wb = query::Drop::geometry;
+      const bool oa = a.solve(q, t, 0.0, 0.6, query::Aim::turn_joint1, 0.04, ta, &wa);
+      const bool ob = b.solve(q, t, 0.0, 0.6, query::Aim::turn_joint1, 0.04, tb, &wb, &known);
+      ++compared;
+      ASSERT_EQ(oa, ob) << "row " << row;
+      if (!oa) {
+        EXPECT_EQ(wa, wb);
+        continue;
+      }
+      ++solved;
+      EXPECT_LT((ta.q - tb.q).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT((ta.dq - tb.dq).cwiseAbs().maxCoeff(), 1e-9);
+      EXPECT_LT((ta.velocity - tb.velocity).cwiseAbs().maxCoeff(), 1e-12);
+    }
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(solved, 5) << "too few throws for the comparison to mean anything";
 }
 
 TEST_F(QueryTest, DragThrowsLandWithin1mm) {

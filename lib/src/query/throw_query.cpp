@@ -68,6 +68,7 @@ struct Cell {
   int64_t id, iz;
   double vmax;  // largest vmax of the cell's slots
   size_t yaws;  // its yaw rows' largest vmax are dir_vmax[yaws .. yaws + np)
+  double reach;  // (vmax - margin)^2 / g: see the bound's prefilter in plan()
 };
 
 }  // namespace
@@ -90,6 +91,8 @@ struct ThrowQuery::Impl {
   std::vector<double> r_min_, dz_hi_;    // per-target scratch: shortest flight per d, drop per z
   std::vector<std::pair<double, size_t>> order_;  // per-target scratch of plan()
   std::vector<SlotQuery> qs_;
+  std::unique_ptr<double[]> cos_sin_;  // per configuration row; see config_cos_sin()
+  std::vector<unsigned char> cos_sin_ready_;
   int64_t ip_straight = 0;               // yaw closest to 0: the shortest flight of a cell
   double vmax_all = 0;
   double d_min = INFINITY;  // smallest d of a non-empty cell [m]
@@ -119,7 +122,8 @@ struct ThrowQuery::Impl {
         double best = 0;
         for (int64_t k = slot(id, iz, 0, 0, 0); k < slot(id, iz, 0, 0, 0) + np * ng * K; ++k) best = std::max(best, h.vmax[k]);
         if (best > 0) {
-          cells.push_back({id, iz, best, dir_vmax.size()});
+          const double a = std::max(0.0, best - o.margin);
+          cells.push_back({id, iz, best, dir_vmax.size(), a * a / flight.gravity});
           for (int64_t ip = 0; ip < np; ++ip)
             dir_vmax.push_back(*std::max_element(h.vmax + slot(id, iz, ip, 0, 0), h.vmax + slot(id, iz, ip, 0, 0) + ng * K));
           if (g.kind == HedgehogKind::fixed) d_min = std::min(d_min, g.d.value(id));
@@ -132,6 +136,22 @@ struct ThrowQuery::Impl {
     return (((id * nz + iz) * np + ip) * ng + ig) * K + k;
   }
   const double* config(int64_t s) const { return &h.configs[static_cast<size_t>(h.config_row[s]) * n]; }
+  // cos and sin of a slot's configuration, computed the first time a target needs them (at
+  // load they would cost milliseconds; a batch meets the same configurations again and again).
+  const double* config_cos_sin(int64_t s) {
+    const size_t row = static_cast<size_t>(h.config_row[s]);
+    if (!cos_sin_) {
+      cos_sin_.reset(new double[static_cast<size_t>(h.configs_count) * 2 * n]);
+      cos_sin_ready_.assign(static_cast<size_t>(h.configs_count), 0);
+    }
+    double* cs = &cos_sin_[row * 2 * n];
+    if (!cos_sin_ready_[row]) {
+      const double* q = &h.configs[row * n];
+      for (int i = 0; i < n; ++i) cs[2 * i] = std::cos(q[i]), cs[2 * i + 1] = std::sin(q[i]);
+      cos_sin_ready_[row] = 1;
+    }
+    return cs;
+  }
   Eigen::Vector3d tip(int64_t s) const {
     const double* t = &h.tip_pos[static_cast<size_t>(h.config_row[s]) * 3];
     return {t[0], t[1], t[2]};
@@ -155,11 +175,12 @@ struct ThrowQuery::Impl {
       // No slot of the yaw row passes when its fastest does not (x - margin is monotone in x).
       const double top = dir_vmax[c.yaws + ip] - opt.margin;
       if (!(top > 0 && top > v_lb)) continue;
-      const int64_t s0 = slot(c.id, c.iz, ip, 0, 0);
-      for (int64_t j = 0; j < ng * K; ++j) {
-        const double vm = h.vmax[s0 + j], vb = vm - opt.margin;
-        if (vm > 0 && vb > 0 && vb > v_lb) out.push_back({s0 + j, c.iz, j / K, r - opt.tol, r + opt.tol, vb});
-      }
+      int64_t s = slot(c.id, c.iz, ip, 0, 0);
+      for (int64_t ig = 0; ig < ng; ++ig)
+        for (int64_t k = 0; k < K; ++k, ++s) {
+          const double vm = h.vmax[s], vb = vm - opt.margin;
+          if (vm > 0 && vb > 0 && vb > v_lb) out.push_back({s, c.iz, ig, r - opt.tol, r + opt.tol, vb});
+        }
     }
   }
 
@@ -309,7 +330,12 @@ struct ThrowQuery::Impl {
       for (size_t c = 0; c < cells.size(); ++c) {
         const double r = r_min_[cells[c].id];
         if (!std::isfinite(r)) continue;
-        const double b = cells[c].vmax - min_speed(flight.gravity, std::max(0.0, r - opt.tol), dz_hi_[cells[c].iz]);
+        // vmax - min_speed(r', dz) > margin <=> r'^2 < k^2 + 2 k dz with k = (vmax - margin)^2 / g
+        // (squaring v^2 = g (hypot(r', dz) - dz)): most cells fail it, without a square root.
+        // Widened by 1e-9 so that rounding never drops a cell the exact test below keeps.
+        const double rr = std::max(0.0, r - opt.tol), dz = dz_hi_[cells[c].iz], k = cells[c].reach;
+        if (!(k + dz > 0) || !(rr * rr <= (k * k + 2 * k * dz) * (1 + 1e-9) + 1e-12)) continue;
+        const double b = cells[c].vmax - min_speed(flight.gravity, rr, dz);
         if (b > opt.margin) order.push_back({b, c});
       }
       any_bound = !order.empty();
@@ -369,8 +395,9 @@ struct ThrowQuery::Impl {
       }
       Drop why;
       const Aim aim = opt.method == Method::direct ? Aim::as_is : Aim::turn_joint1;
+      const query::ConfigFacts known{tip(c.slot), config_cos_sin(c.slot)};
       if (!solver.solve(config(c.slot), local, h.grid.phi.value(c.ip), h.grid.gamma.value(c.ig), aim,
-                        0.5 * h.grid.gamma.step, t, &why)) {
+                        0.5 * h.grid.gamma.step, t, &why, &known)) {
         ++res.drops[static_cast<int>(why)];
         continue;
       }

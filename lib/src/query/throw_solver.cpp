@@ -94,15 +94,11 @@ struct ThrowSolver::Impl {
     feasible.c.setZero();
   }
 
-  // Turns joint 1 by `angle` in a pose and Jacobian computed before the turn: everything after
-  // joint 1 turns rigidly about its axis, so both are rotated rather than recomputed.
-  void turn_joint1(double angle, Rigid& pose, Eigen::Matrix<double, 6, Eigen::Dynamic>& Jq) const {
+  // A point carried by the arm, after joint 1 turns by `angle` (everything after joint 1 turns
+  // rigidly about its axis).
+  Eigen::Vector3d turned_by_joint1(const Eigen::Vector3d& x, double angle) const {
     const Rigid& base = chain.links()[0];
-    const Eigen::Matrix3d A = Eigen::AngleAxisd(angle, base.R.col(2)).toRotationMatrix();
-    pose.R = A * pose.R;
-    pose.t = base.t + A * (pose.t - base.t);
-    Jq.topRows<3>() = A * Jq.topRows<3>();
-    Jq.bottomRows<3>() = A * Jq.bottomRows<3>();
+    return base.t + Eigen::AngleAxisd(angle, base.R.col(2)) * (x - base.t);
   }
 
   // Fastest tip speed s* along unit u within |dq| <= bound, and a dq* reaching it: the
@@ -189,9 +185,11 @@ void ThrowSolver::forget() {
 }
 ThrowSolver::ThrowSolver(ThrowSolver&&) noexcept = default;
 
-bool ThrowSolver::release_speed(double r, double h, double gamma, double* v, double* t, double* v_land,
-                                Drop* why) const {
-  const double g = impl_->flight.gravity, c = std::cos(gamma), s = std::sin(gamma);
+namespace {
+// ThrowSolver::release_speed with c = cos(gamma), s = sin(gamma) given.
+bool speed_to_land(const flight::Model& flight, double r, double h, double c, double s, double* v, double* t,
+                   double* v_land, Drop* why) {
+  const double g = flight.gravity;
   // Gravity: h + r tan(gamma) - g r^2 / (2 v^2 cos^2) = 0.
   const double lift = r * s / c + h;
   if (!(c > 0) || !(lift > 0) || !(r > 0)) {
@@ -199,7 +197,7 @@ bool ThrowSolver::release_speed(double r, double h, double gamma, double* v, dou
     return false;
   }
   double speed = r / c * std::sqrt(g / (2 * lift));
-  if (impl_->flight.drag == 0) {
+  if (flight.drag == 0) {
     const double time = r / (speed * c);
     if (!(speed * s - g * time < 0)) {
       *why = Drop::ascending;
@@ -212,7 +210,7 @@ bool ThrowSolver::release_speed(double r, double h, double gamma, double* v, dou
   auto range = [&](double sp, flight::Landing* at) {
     flight::State x;
     x << 0.0, h, sp * c, sp * s;
-    const flight::Landing l = flight::fly_to_ground(impl_->flight, x, 60.0);
+    const flight::Landing l = flight::fly_to_ground(flight, x, 60.0);
     if (at) *at = l;
     return l.landed ? l.state[0] : -INFINITY;
   };
@@ -254,18 +252,23 @@ bool ThrowSolver::release_speed(double r, double h, double gamma, double* v, dou
   *v = mid, *t = at.time, *v_land = std::hypot(at.state[2], at.state[3]);
   return true;
 }
+}  // namespace
+
+bool ThrowSolver::release_speed(double r, double h, double gamma, double* v, double* t, double* v_land,
+                                Drop* why) const {
+  return speed_to_land(impl_->flight, r, h, std::cos(gamma), std::sin(gamma), v, t, v_land, why);
+}
 
 bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, double phi, double gamma, Aim aim,
-                        double pitch_slack, Throw& out, Drop* why) {
+                        double pitch_slack, Throw& out, Drop* why, const ConfigFacts* known) {
   Impl& m = *impl_;
   const int n = m.n;
   Eigen::VectorXd& q = m.q;
   q = Eigen::Map<const Eigen::VectorXd>(q_in, n);
-  // One pass of forward kinematics gives the pose and the Jacobian; the turns of joints 1 and 7
-  // below update them instead of recomputing.
-  Rigid pose;
-  m.chain.jacobian(q.data(), pose, m.J0);
-  const Eigen::Vector3d p0 = pose.t;
+  // The checks that need only the tip position come first; forward kinematics (pose and
+  // Jacobian in one pass) runs only for a candidate that passes them.
+  const Eigen::Vector3d p0 = known ? known->tip : m.chain.position(q.data());
+  Eigen::Vector3d p = p0;
 
   // Joint 1: aim the throw (report §2.2) or keep the configuration (§2.1).
   if (aim == Aim::turn_joint1) {
@@ -287,17 +290,15 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
       q1 = alt;
     }
     q1 = std::clamp(q1, m.lim.q_min(0), m.lim.q_max(0));
-    if (q1 != q(0)) m.turn_joint1(q1 - q(0), pose, m.J0);
+    if (q1 != q(0)) p = m.turned_by_joint1(p0, q1 - q(0));
     q(0) = q1;
   }
-  const Eigen::Vector3d p = pose.t;
-  // Turning joint 7 about its own axis moves nothing else when the tip lies on that axis (the
-  // Panda's flange and hand): the Jacobian then stays J0.
-  const Eigen::Vector3d last_axis = m.J0.block<3, 1>(3, n - 1);
-  const bool tip_on_last_axis = m.J0.block<3, 1>(0, n - 1).norm() <= 1e-12;
+  Rigid pose;
+  bool have_pose = false, tip_on_last_axis = false;
   const Eigen::Vector2d w = target.head<2>() - p.head<2>();
   const double r = w.norm(), h = p.z() - target.z();
-  const double theta = std::atan2(w.y(), w.x());  // azimuth of the horizontal velocity
+  // Azimuth of the horizontal velocity (r = 0 fails below: the box is right under the tip).
+  const double cos_theta = r > 0 ? w.x() / r : 1, sin_theta = r > 0 ? w.y() / r : 0;
 
   // Pitch: the grid value first; then, within the slack, the pitch of the slowest throw
   // (45 degrees above the line of sight to the box, clamped) and the two ends of the slack.
@@ -312,14 +313,29 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
     const double gam = tries[k];
     double v = 0, t = 0, v_land = 0;
     Drop d;
-    if (!release_speed(r, h, gam, &v, &t, &v_land, &d)) {
+    const double cg = std::cos(gam), sg = std::sin(gam);
+    if (!speed_to_land(m.flight, r, h, cg, sg, &v, &t, &v_land, &d)) {
       last = d;
       continue;
     }
-    const Eigen::Vector3d vel(v * std::cos(gam) * std::cos(theta), v * std::cos(gam) * std::sin(theta), v * std::sin(gam));
+    const Eigen::Vector3d vel(v * cg * cos_theta, v * cg * sin_theta, v * sg);
     if (v > m.lim.speed_cap) {
       last = Drop::cartesian_speed;
       continue;
+    }
+    if (!have_pose) {
+      if (known && known->cos_sin) {  // joint 1 may have turned; the others are as known
+        double cs[2 * RevoluteChain::kMaxDof];
+        std::copy(known->cos_sin, known->cos_sin + 2 * n, cs);
+        if (q(0) != q_in[0]) cs[0] = std::cos(q(0)), cs[1] = std::sin(q(0));
+        m.chain.jacobian_cs(cs, pose, m.J0);
+      } else {
+        m.chain.jacobian(q.data(), pose, m.J0);
+      }
+      // Turning joint 7 about its own axis moves nothing else when the tip lies on that axis
+      // (the Panda's flange and hand): the Jacobian then stays J0.
+      tip_on_last_axis = m.J0.block<3, 1>(0, n - 1).norm() <= 1e-12;
+      have_pose = true;
     }
     // Palm and joint 7: the velocity in the hand frame must not point into the palm (-z), and
     // joint 7 turns the hand about z so the velocity lies in the opening's x-z plane.
@@ -330,7 +346,7 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
     }
     Eigen::VectorXd& qr = m.qr;
     qr = q;
-    const double dot = last_axis.dot(pose.R.col(2));
+    const double dot = m.J0.block<3, 1>(3, n - 1).dot(pose.R.col(2));
     if (std::fabs(dot) > kAlignDot && std::hypot(vh.x(), vh.y()) > 1e-12) {
       qr(n - 1) += (dot > 0 ? 1 : -1) * fold_half(std::atan2(vh.y(), vh.x()));
       if (!within(qr(n - 1), m.lim.q_min(n - 1), m.lim.q_max(n - 1))) {

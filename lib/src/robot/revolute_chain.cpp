@@ -93,13 +93,19 @@ void RevoluteChain::linear_jacobian(const double* q, Eigen::Vector3d& p,
 }
 
 void RevoluteChain::jacobian(const double* q, Rigid& tip, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) const {
+  double cs[2 * kMaxDof];
+  for (int i = 0; i < dof(); ++i) cs[2 * i] = std::cos(q[i]), cs[2 * i + 1] = std::sin(q[i]);
+  jacobian_cs(cs, tip, J);
+}
+
+void RevoluteChain::jacobian_cs(const double* cs, Rigid& tip, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) const {
   const int n = dof();
   J.resize(6, n);
   Rigid T = E_[0];
   for (int i = 0; i < n; ++i) {
     J.block<3, 1>(3, i) = T.R.col(2);
     J.block<3, 1>(0, i) = T.t;  // origin for now
-    T = T.rotz(std::cos(q[i]), std::sin(q[i])) * E_[i + 1];
+    T = T.rotz(cs[2 * i], cs[2 * i + 1]) * E_[i + 1];
   }
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d z = J.block<3, 1>(3, i), o = J.block<3, 1>(0, i);

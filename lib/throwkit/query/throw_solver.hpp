@@ -73,6 +73,13 @@ struct Throw {
   double land_err = std::numeric_limits<double>::quiet_NaN();  //!< set by ThrowChecker [m]
 };
 
+//! What a caller may already know about a configuration (a hedgehog stores its tip; a query
+//! keeps the trigonometry of the configurations it has seen).
+struct ConfigFacts {
+  Eigen::Vector3d tip;              //!< tip position [m]
+  const double* cos_sin = nullptr;  //!< cos q_i, sin q_i interleaved (dof pairs), or none
+};
+
 //! The solver; holds LP workspaces, so one object per thread.
 class ThrowSolver {
  public:
@@ -84,9 +91,10 @@ class ThrowSolver {
   //! Exact throw of configuration q (dof values) at a box `target` (base frame) with yaw phi
   //! (relative to the outward radial direction through the tip, used by turn_joint1) and
   //! pitch gamma [rad]. Small moves of the pitch (within +-pitch_slack) are tried when the
-  //! exact pitch is infeasible. Returns false and sets *why when no throw exists.
+  //! exact pitch is infeasible. Returns false and sets *why when no throw exists. `known`, when
+  //! given, holds facts of q the caller already has (same values, computed once).
   bool solve(const double* q, const Eigen::Vector3d& target, double phi, double gamma, Aim aim,
-             double pitch_slack, Throw& out, Drop* why);
+             double pitch_slack, Throw& out, Drop* why, const ConfigFacts* known = nullptr);
 
   //! Forget what earlier solves left behind (the LPs' warm-start bases, the infeasibility
   //! proofs). A caller that does this before each target gets throws that depend on that

@@ -56,6 +56,9 @@ class RevoluteChain {
   void jacobian(const double* q, Eigen::Vector3d& p, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) const;
   //! The same with the whole tip pose (one pass: a caller that needs both pays the trig once).
   void jacobian(const double* q, Rigid& tip, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) const;
+  //! The same from cos q_i and sin q_i, interleaved (cs[2i], cs[2i+1]): for a caller that keeps
+  //! them for configurations it sees again.
+  void jacobian_cs(const double* cs, Rigid& tip, Eigen::Matrix<double, 6, Eigen::Dynamic>& J) const;
   //! Axis of joint i (0-based) at configuration q: a point on it and its unit direction.
   void joint_axis(const double* q, int i, Eigen::Vector3d& point, Eigen::Vector3d& dir) const;
   //! The chain of only the joints flagged in `moving` (size dof()); the others are folded into
