@@ -9,7 +9,9 @@
 # On the private test cluster:
 #   THROWKIT_SLURM_TEST=1 THROWKIT_SLURM_THEN="scripts/bench_shards.sh slurm /tmp/bench 0.15:4" \
 #     tests/slurm_hedgehog.sh build/bin share
-# Env: BIN [build/bin], MEM_PER_CPU [400M], SHARD_TIMEOUT [1800 s per run].
+# Env: BIN [build/bin], MEM_PER_CPU [400M], SHARD_TIMEOUT [1800 s per run], PRESET [the
+# recipe's, share/grids/hedgehog-fixed.grid; a file holding only "--kind fixed" gives
+# hedgehog-build's own default grid].
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BIN=${BIN:-$root/build/bin}

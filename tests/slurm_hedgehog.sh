@@ -209,8 +209,11 @@ DQ=0.4
 # node's CPU count (what the body would use without SLURM_CPUS_PER_TASK). Part 2 asks for every
 # CPU of the node per task, which must still be scheduled (the old fixed 4 never was on 2 CPUs).
 ccpu=1
+# The preset is named (a PRESET in the caller's environment, e.g. for THROWKIT_SLURM_THEN, must
+# not change the build the reference below is compared with).
+preset_file=$share/grids/hedgehog-fixed.grid
 sub=$(N=$N DQ=$DQ CPUS=$ccpu MEM_PER_CPU=100M TIME=00:05:00 BIN="$bin" SHARDDIR=shards OUT=out/hh.tkb \
-      LOGDIR=logs bash "$root/scripts/hedgehog-slurm.sh") || abort "hedgehog-slurm.sh failed"
+      PRESET="$preset_file" LOGDIR=logs bash "$root/scripts/hedgehog-slurm.sh") || abort "hedgehog-slurm.sh failed"
 say "$sub"
 shards=$(sed -nE 's/.*shards=([0-9]+).*/\1/p' <<<"$sub")
 merge=$(sed -nE 's/.*merge=([0-9]+).*/\1/p' <<<"$sub")
@@ -220,7 +223,7 @@ merge=$(sed -nE 's/.*merge=([0-9]+).*/\1/p' <<<"$sub")
 scontrol show job "$merge" | grep -q 'ArrayTaskId=' && fail "merge job $merge is an array job"
 scontrol show job "$merge" | grep -q "Dependency=afterok:${shards}" || fail "merge job $merge lacks afterok:$shards"
 # The unsharded reference, built here meanwhile (same options as the recipe's tasks).
-mapfile -t preset < <(grep -v '^[[:space:]]*#' "$share/grids/hedgehog-fixed.grid" | tr -s ' \t' '\n' | grep -v '^$')
+mapfile -t preset < <(grep -v '^[[:space:]]*#' "$preset_file" | tr -s ' \t' '\n' | grep -v '^$')
 "$bin/hedgehog-build" --quiet "${preset[@]}" --dq "$DQ" --threads 1 -o "$w/ref.tkb" || abort "unsharded build failed"
 wait_for 180 "merge job $merge to complete" all_in "$merge" COMPLETED FAILED CANCELLED TIMEOUT OUT_OF_MEMORY NODE_FAIL ||
   { scontrol show job "$shards"; scontrol show job "$merge"; dump_logs; exit 1; }
@@ -250,7 +253,7 @@ say "merged == unsharded for: $(tr "\n" " " <<<"$arrays")($cfg configurations)"
 
 # --- 2. a failing shard cancels the merge instead of leaving it pending ----------------------
 sub=$(N=2 DQ=$DQ CPUS=$cpus MEM_PER_CPU=100M TIME=00:05:00 BIN="$bin" SHARDDIR=shards2 OUT=out/bad.tkb \
-      LOGDIR=logs EXTRA="--dq 0" bash "$root/scripts/hedgehog-slurm.sh") || abort "second submission failed"
+      PRESET="$preset_file" LOGDIR=logs EXTRA="--dq 0" bash "$root/scripts/hedgehog-slurm.sh") || abort "second submission failed"
 shards2=$(sed -nE 's/.*shards=([0-9]+).*/\1/p' <<<"$sub")
 merge2=$(sed -nE 's/.*merge=([0-9]+).*/\1/p' <<<"$sub")
 wait_for 60 "the failing shards ($shards2) to end" all_in "$shards2" FAILED COMPLETED CANCELLED || exit 1
