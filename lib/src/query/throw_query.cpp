@@ -179,7 +179,12 @@ struct ThrowQuery::Impl {
       for (int64_t ig = 0; ig < ng; ++ig)
         for (int64_t k = 0; k < K; ++k, ++s) {
           const double vm = h.vmax[s], vb = vm - opt.margin;
-          if (vm > 0 && vb > 0 && vb > v_lb) out.push_back({s, c.iz, ig, r - opt.tol, r + opt.tol, vb});
+          if (!(vm > 0 && vb > 0 && vb > v_lb)) continue;
+          // Fields written in place: a braced temporary is assembled on the stack by narrower
+          // stores and copied by wider loads, which stall store forwarding (measured: the
+          // hottest instructions of plan()).
+          SlotQuery& q = out.emplace_back();
+          q.slot = s, q.iz = c.iz, q.ig = ig, q.dist_lo = r - opt.tol, q.dist_hi = r + opt.tol, q.v_below = vb;
         }
     }
   }
@@ -336,7 +341,9 @@ struct ThrowQuery::Impl {
         const double rr = std::max(0.0, r - opt.tol), dz = dz_hi_[cells[c].iz], k = cells[c].reach;
         if (!(k + dz > 0) || !(rr * rr <= (k * k + 2 * k * dz) * (1 + 1e-9) + 1e-12)) continue;
         const double b = cells[c].vmax - min_speed(flight.gravity, rr, dz);
-        if (b > opt.margin) order.push_back({b, c});
+        if (!(b > opt.margin)) continue;
+        auto& e = order.emplace_back();  // in place, as in cell_queries
+        e.first = b, e.second = c;
       }
       any_bound = !order.empty();
       // --all visits every cell: sort once. Otherwise a target visits a few of hundreds:
