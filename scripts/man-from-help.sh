@@ -10,12 +10,15 @@ name=$(basename "$tool")
 help=$("$tool" --help)
 version=$("$tool" --version | sed -n 's/^.*(throwkit \(.*\))$/\1/p')
 [ -n "$version" ] || { echo "man-from-help.sh: $name --version has no '(throwkit VERSION)'" >&2; exit 1; }
+# Readers that stop early (head, awk's exit) read here-strings, never a pipe: a writer still
+# writing into a closed pipe dies of SIGPIPE, which pipefail turns into a failed build (seen
+# once in CI for throw-sim's long help).
 # SYNOPSIS: the "Usage:" line and the indented lines that repeat the tool's name after it.
-n_usage=$(printf '%s\n' "$help" | awk -v t="$name" 'NR == 1 { n = 1; next } $1 == t && /^ / { n++; next } { exit } END { print n }')
-usage=$(printf '%s\n' "$help" | head -n "$n_usage" | sed -e '1s/^Usage: //' -e 's/^ *//')
-[ "$(printf '%s\n' "$help" | head -c 7)" = "Usage: " ] || { echo "man-from-help.sh: $name --help does not start with 'Usage: '" >&2; exit 1; }
+n_usage=$(awk -v t="$name" 'NR == 1 { n = 1; next } $1 == t && /^ / { n++; next } { exit } END { print n }' <<<"$help")
+usage=$(head -n "$n_usage" <<<"$help" | sed -e '1s/^Usage: //' -e 's/^ *//')
+[ "${help:0:7}" = "Usage: " ] || { echo "man-from-help.sh: $name --help does not start with 'Usage: '" >&2; exit 1; }
 # NAME: the first sentence (up to ': ' or '. X') of the description paragraph that follows.
-summary=$(printf '%s\n' "$help" | tail -n +"$((n_usage + 1))" | awk 'NF == 0 { exit } { printf "%s%s", (NR > 1 ? " " : ""), $0 }' |
+summary=$(tail -n +"$((n_usage + 1))" <<<"$help" | awk 'NF == 0 { done = 1 } !done { printf "%s%s", (NR > 1 ? " " : ""), $0 }' |
   sed -e 's/: .*$//' -e 's/\. [A-Z(].*$//' -e 's/[.:]$//')
 # roff: a backslash is \e; a line starting with '.' or "'" would be a request, \& keeps it text.
 roff() { sed -e 's/\\/\\e/g' -e "s/^\\([.']\\)/\\\\\\&\\1/" -e 's/-/\\-/g'; }
