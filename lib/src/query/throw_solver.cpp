@@ -65,6 +65,7 @@ struct ThrowSolver::Impl {
   FullSpeedLp speed_lp;
   LpSimplex box_lp, feasible_lp;
   LpProblem box, feasible;  // min-peak LP with the angular velocity boxed; its constraints alone
+  static constexpr int kConstraintRows = 9;  // velocity (3 eq) and rotation box (3 le, 3 ge) rows
   LpBasis feasible_basis, box_basis;
   // Multipliers that proved recent rotation-capped problems infeasible: most of them are, and
   // checking an old proof (one Aᵀy) is far cheaper than the simplex run that finds a new one.
@@ -77,20 +78,21 @@ struct ThrowSolver::Impl {
   Eigen::VectorXd q, qr, dq, bound, neg_bound;  // solve()'s scratch, sized once
 
   Impl(const RevoluteChain& c, const ThrowLimits& l, const flight::Model& f, const Eigen::Vector2d& a)
-      : chain(c), lim(l), flight(f), axis(a), n(c.dof()), speed_lp(c.dof()), box_lp(9 + 2 * c.dof(), c.dof() + 1),
-        feasible_lp(9, c.dof()), box(9 + 2 * c.dof(), c.dof() + 1), feasible(9, c.dof()), J0(6, c.dof()), J(6, c.dof()), q(c.dof()), qr(c.dof()), dq(c.dof()), bound(c.dof()),
+      : chain(c), lim(l), flight(f), axis(a), n(c.dof()), speed_lp(c.dof()), box_lp(kConstraintRows + 2 * c.dof(), c.dof() + 1),
+        feasible_lp(kConstraintRows, c.dof()), box(kConstraintRows + 2 * c.dof(), c.dof() + 1),
+        feasible(kConstraintRows, c.dof()), J0(6, c.dof()), J(6, c.dof()), q(c.dof()), qr(c.dof()), dq(c.dof()), bound(c.dof()),
         neg_bound(c.dof()) {
     // Min-peak LP with the angular velocity boxed: x = (dq, t), max -t.
     box.sense.assign(box.rows(), RowSense::le);
     for (int k = 0; k < 3; ++k) box.sense[k] = RowSense::eq;
     for (int k = 0; k < 3; ++k) box.sense[3 + k] = RowSense::le, box.sense[6 + k] = RowSense::ge;
     for (int i = 0; i < n; ++i) {
-      box.A(9 + 2 * i, i) = 1, box.A(9 + 2 * i, n) = -lim.dq_max(i);
-      box.A(10 + 2 * i, i) = -1, box.A(10 + 2 * i, n) = -lim.dq_max(i);
+      box.A(kConstraintRows + 2 * i, i) = 1, box.A(kConstraintRows + 2 * i, n) = -lim.dq_max(i);
+      box.A(kConstraintRows + 1 + 2 * i, i) = -1, box.A(kConstraintRows + 1 + 2 * i, n) = -lim.dq_max(i);
     }
     box.c.setZero();
     box.c(n) = -1;
-    feasible.sense.assign(box.sense.begin(), box.sense.begin() + 9);
+    feasible.sense.assign(box.sense.begin(), box.sense.begin() + kConstraintRows);
     feasible.c.setZero();
   }
 
@@ -130,22 +132,19 @@ struct ThrowSolver::Impl {
   // alone (9 rows, no peak variable) decides that first, and only a feasible one gets the
   // min-peak LP (9 + 2n rows).
   bool boxed_dq(const Eigen::Vector3d& vel) {
+    // The constraints (velocity rows, then the rotation box's upper and lower faces) go into
+    // `feasible`; `box` copies them only for a feasible problem, most are not.
     const double b = lim.rotation_cap / std::sqrt(3.0);
-    box.lower.head(n) = -bound;  // sized n + 1 at construction: no allocation per call
-    box.upper.head(n) = bound;
-    box.lower(n) = 0, box.upper(n) = 1;
+    feasible.lower = -bound;  // sized n at construction: no allocation per call
+    feasible.upper = bound;
     for (int k = 0; k < 3; ++k) {
       for (int i = 0; i < n; ++i) {
-        box.A(k, i) = J(k, i);
-        box.A(3 + k, i) = J(3 + k, i);
-        box.A(6 + k, i) = J(3 + k, i);
+        feasible.A(k, i) = J(k, i);
+        feasible.A(3 + k, i) = J(3 + k, i);
+        feasible.A(6 + k, i) = J(3 + k, i);
       }
-      box.b(k) = vel(k), box.b(3 + k) = b, box.b(6 + k) = -b;
+      feasible.b(k) = vel(k), feasible.b(3 + k) = b, feasible.b(6 + k) = -b;
     }
-    feasible.A = box.A.topLeftCorner(9, n);
-    feasible.b = box.b.head(9);
-    feasible.lower = -bound;
-    feasible.upper = bound;
     for (const auto& y : proofs)
       if (y.size() && proves_infeasible(feasible, y)) return false;
     const LpResult f = feasible_lp.solve(feasible, true);  // same shape every call: warm start
@@ -154,6 +153,11 @@ struct ThrowSolver::Impl {
       next_proof = (next_proof + 1) % kProofs;
     }
     if (f.status != LpStatus::optimal) return false;
+    box.A.topLeftCorner(kConstraintRows, n) = feasible.A;
+    box.b.head(kConstraintRows) = feasible.b;
+    box.lower.head(n) = -bound;  // sized n + 1 at construction
+    box.upper.head(n) = bound;
+    box.lower(n) = 0, box.upper(n) = 1;
     // Start the min-peak LP at that feasible point with t = 1: the same basis plus the peak
     // rows' logicals (|dq_i| <= bound_i <= dq_max_i, so they are feasible), no phase 1.
     feasible_lp.get_basis(feasible_basis);
@@ -161,7 +165,7 @@ struct ThrowSolver::Impl {
     box_basis.status.assign(box.cols() + box.rows(), VarStatus::basic);
     for (int i = 0; i < n; ++i) box_basis.status[i] = feasible_basis.status[i];
     box_basis.status[n] = VarStatus::at_upper;
-    for (int k = 0; k < 9; ++k) box_basis.status[n + 1 + k] = feasible_basis.status[n + k];
+    for (int k = 0; k < kConstraintRows; ++k) box_basis.status[n + 1 + k] = feasible_basis.status[n + k];
     box_lp.set_basis(box_basis);
     const LpResult r = box_lp.solve(box, true);
     if (r.status != LpStatus::optimal) return false;
