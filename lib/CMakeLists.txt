@@ -50,6 +50,7 @@ add_library(throwkit SHARED
   src/hedgehog/hedgehog_file.cpp
   src/hedgehog/hedgehog_grid.cpp
   src/hedgehog/hedgehog_schema.cpp
+  src/hedgehog/mesh_shard.cpp
   # query
   src/query/brt_index.cpp
   src/query/match.cpp

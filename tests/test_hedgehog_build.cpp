@@ -14,6 +14,7 @@
 #include "throwkit/core/error.hpp"
 #include "throwkit/hedgehog/hedgehog_build.hpp"
 #include "throwkit/hedgehog/hedgehog_file.hpp"
+#include "throwkit/hedgehog/mesh_shard.hpp"
 #include "throwkit/robot/kinematics.hpp"
 #include "throwkit/lp/lp_simplex.hpp"
 #include "throwkit/robot/robot.hpp"
@@ -420,4 +421,41 @@ TEST(HedgehogBuild, BadOptions) {
   o = small_options();
   o.joint_margin = 2.0;
   EXPECT_EQ(code(o), Exit::usage);
+}
+
+TEST(MeshShard, RowsPartitionTheMeshEvenly) {
+  JointMesh mesh;
+  mesh.joints = {1, 2, 4};
+  mesh.start = {0, 0, 0};
+  mesh.step = {0.1, 0.1, 0.1};
+  mesh.count = {3, 4, 5};  // 12 rows of 5
+  mesh.q_hold = Eigen::VectorXd::Zero(7);
+  for (int N : {1, 2, 3, 5, 11, 12, 13, 40}) {
+    std::vector<int> owner(60, 0);
+    int64_t smallest = 60, largest = 0;
+    for (int K = 1; K <= N; ++K) {
+      const MeshRuns runs = mesh_shard_runs(mesh, K, N);
+      for (size_t r = 0; r < runs.size(); ++r) {
+        ASSERT_LT(runs[r].first, runs[r].second);
+        if (r > 0) {
+          EXPECT_LE(runs[r - 1].second, runs[r].first) << "runs not ascending";
+        }
+        if (N > 1) {  // whole rows, row r in shard (r mod N) + 1
+          EXPECT_EQ(runs[r].first % 5, 0);
+          EXPECT_EQ(runs[r].second - runs[r].first, 5);
+          EXPECT_EQ(runs[r].first / 5 % N, K - 1);
+        }
+        for (int64_t i = runs[r].first; i < runs[r].second; ++i) ++owner[static_cast<size_t>(i)];
+      }
+      smallest = std::min(smallest, mesh_runs_size(runs));
+      largest = std::max(largest, mesh_runs_size(runs));
+    }
+    for (int i = 0; i < 60; ++i) EXPECT_EQ(owner[i], 1) << "N " << N << ": index " << i;
+    EXPECT_LE(largest - smallest, 5) << "N " << N;
+  }
+  // Nothing meshed: one configuration, in shard 1 of any N.
+  JointMesh none;
+  none.q_hold = Eigen::VectorXd::Zero(7);
+  EXPECT_EQ(mesh_runs_size(mesh_shard_runs(none, 1, 3)), 1);
+  EXPECT_EQ(mesh_runs_size(mesh_shard_runs(none, 2, 3)), 0);
 }

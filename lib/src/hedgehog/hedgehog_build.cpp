@@ -19,6 +19,7 @@
 #include "throwkit/core/value_error.hpp"
 #include "throwkit/robot/radial_distance.hpp"
 #include "throwkit/core/progress.hpp"
+#include "throwkit/hedgehog/mesh_shard.hpp"
 #include "throwkit/lp/speed_dual.hpp"
 #include "throwkit/lp/velocity_lp.hpp"
 
@@ -355,8 +356,8 @@ HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, c
     throw ValueError("dq", "joint mesh step dq " + format_double(opt.dq) +
                                " rad: the joint mesh has more than 2^40 (1.1e12) configurations; binning them alone "
                                "needs more than 16 TiB of memory (use a coarser --dq)");
-  s.shard_begin = size * (opt.shard - 1) / opt.shards;
-  s.shard_end = size * opt.shard / opt.shards;
+  s.shard_runs = mesh_shard_runs(s.mesh, opt.shard, opt.shards);
+  s.shard_size = mesh_runs_size(s.shard_runs);
 
   // Memory: binning pairs (8 B per pair while binning, 8 B in the sorted list), the output slots
   // (vmax, mesh index, dq_max; copied once more into the file image) and worker scratch.
@@ -365,7 +366,7 @@ HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, c
     return std::min<uint64_t>(a.count, static_cast<uint64_t>(std::floor(2 * opt.tol / a.step)) + 1);
   };
   const uint64_t mult = hits(g.z) * (g.kind == HedgehogKind::fixed ? hits(g.d) : 1);
-  const uint64_t pairs = static_cast<uint64_t>(s.shard_end - s.shard_begin) * mult;
+  const uint64_t pairs = static_cast<uint64_t>(s.shard_size) * mult;
   const uint64_t slots = static_cast<uint64_t>(g.position_cells() * g.directions() * opt.keep);
   const uint64_t per_slot = 8 + 8 + 4 + 8 * static_cast<uint64_t>(s.chain.dof());
   const uint64_t threads = static_cast<uint64_t>(thread_count(opt.threads));
@@ -378,31 +379,49 @@ CellCandidates bin_mesh(const HedgehogSetup& setup, const HedgehogOptions& opt, 
   const HedgehogGrid& g = opt.grid;
   const int threads = thread_count(opt.threads);
   const int64_t cells = g.position_cells();
-  const int64_t shard_mesh = setup.shard_end - setup.shard_begin;
-  // Phase 1: position-only FK over the shard's mesh range, binned into (d, z) cells.
+  // Phase 1: position-only FK over the shard's runs, binned into (d, z) cells. A chunk is
+  // kChunk consecutive configurations of the shard (possibly several runs).
+  const MeshRuns& runs = setup.shard_runs;
+  std::vector<int64_t> run_pos(runs.size() + 1, 0);  // shard position of each run's start
+  for (size_t r = 0; r < runs.size(); ++r) run_pos[r + 1] = run_pos[r] + (runs[r].second - runs[r].first);
+  const int64_t shard_mesh = run_pos.back();
+  // Calls f(index, position in the chunk) over the chunk's pieces, run by run.
+  auto for_chunk_pieces = [&](int64_t ci, auto&& f) {
+    const int64_t pb = ci * kChunk, pe = std::min(shard_mesh, pb + kChunk);
+    size_t r = static_cast<size_t>(std::upper_bound(run_pos.begin(), run_pos.end(), pb) - run_pos.begin()) - 1;
+    for (int64_t p = pb; p < pe; ++r) {
+      const int64_t q = std::min(pe, run_pos[r + 1]);
+      f(runs[r].first + (p - run_pos[r]), runs[r].first + (q - run_pos[r]), p - pb);
+      p = q;
+    }
+  };
   const int64_t nchunks = (shard_mesh + kChunk - 1) / kChunk;
-  std::vector<std::vector<uint64_t>> chunk_pairs(nchunks);  // (cell << 32) | offset in chunk
+  std::vector<std::vector<uint64_t>> chunk_pairs(nchunks);  // (cell << 32) | position in chunk
   const MeshPositions walker(setup.chain, setup.mesh);
   if (progress) progress->start("binning", static_cast<uint64_t>(shard_mesh));
   parallel_for(nchunks, threads, [&](int64_t ci, int) {
-    const int64_t b = setup.shard_begin + ci * kChunk, e = std::min(setup.shard_end, b + kChunk);
     std::vector<uint64_t>& pairs = chunk_pairs[ci];
-    walker.for_range(b, e, [&](int64_t index, const Eigen::Vector3d& p) {
-      const auto zr = bin_axis(g.z, p.z(), opt.bin, opt.tol);
-      if (zr.first > zr.second) return;
-      std::pair<int64_t, int64_t> dr{0, 0};
-      if (g.kind == HedgehogKind::fixed) {
-        dr = bin_axis(g.d, radial_distance(p, setup.axis_point), opt.bin, opt.tol);
-        if (dr.first > dr.second) return;
-      }
-      for (int64_t id = dr.first; id <= dr.second; ++id)
-        for (int64_t iz = zr.first; iz <= zr.second; ++iz)
-          pairs.push_back((static_cast<uint64_t>(g.cell(id, iz)) << 32) | static_cast<uint64_t>(index - b));
+    int64_t npoints = 0;
+    for_chunk_pieces(ci, [&](int64_t b, int64_t e, int64_t pos0) {
+      npoints += e - b;
+      walker.for_range(b, e, [&](int64_t index, const Eigen::Vector3d& p) {
+        const auto zr = bin_axis(g.z, p.z(), opt.bin, opt.tol);
+        if (zr.first > zr.second) return;
+        std::pair<int64_t, int64_t> dr{0, 0};
+        if (g.kind == HedgehogKind::fixed) {
+          dr = bin_axis(g.d, radial_distance(p, setup.axis_point), opt.bin, opt.tol);
+          if (dr.first > dr.second) return;
+        }
+        const uint64_t pos = static_cast<uint64_t>(pos0 + (index - b));
+        for (int64_t id = dr.first; id <= dr.second; ++id)
+          for (int64_t iz = zr.first; iz <= zr.second; ++iz) pairs.push_back((static_cast<uint64_t>(g.cell(id, iz)) << 32) | pos);
+      });
     });
-    if (progress) progress->add(static_cast<uint64_t>(e - b));
+    if (progress) progress->add(static_cast<uint64_t>(npoints));
   });
 
-  // Counting sort by cell; chunks in order keep mesh indices ascending within a cell.
+  // Counting sort by cell; chunks in order keep mesh indices ascending within a cell (the runs
+  // are ascending).
   CellCandidates out;
   std::vector<int64_t>& offset = out.offset;
   offset.assign(cells + 1, 0);
@@ -413,9 +432,16 @@ CellCandidates bin_mesh(const HedgehogSetup& setup, const HedgehogOptions& opt, 
   cand.resize(static_cast<size_t>(offset[cells]));
   {
     std::vector<int64_t> fillpos(offset.begin(), offset.end() - 1);
+    std::vector<std::pair<int64_t, int64_t>> pieces;  // (position in chunk, mesh index) of each piece
     for (int64_t ci = 0; ci < nchunks; ++ci) {
-      const int64_t b = setup.shard_begin + ci * kChunk;
-      for (uint64_t pr : chunk_pairs[ci]) cand[fillpos[pr >> 32]++] = b + static_cast<int64_t>(pr & 0xffffffffu);
+      pieces.clear();
+      for_chunk_pieces(ci, [&](int64_t b, int64_t, int64_t pos0) { pieces.push_back({pos0, b}); });
+      size_t k = 0;  // pairs come in position order: the piece pointer only moves forward
+      for (uint64_t pr : chunk_pairs[ci]) {
+        const int64_t pos = static_cast<int64_t>(pr & 0xffffffffu);
+        while (k + 1 < pieces.size() && pieces[k + 1].first <= pos) ++k;
+        cand[fillpos[pr >> 32]++] = pieces[k].second + (pos - pieces[k].first);
+      }
       std::vector<uint64_t>().swap(chunk_pairs[ci]);
     }
   }
@@ -434,7 +460,7 @@ Hedgehog build_hedgehog(const HedgehogSetup& setup, const HedgehogOptions& opt, 
   h.keep = opt.keep;
   h.dof = n;
   h.counts.mesh = setup.mesh.size();
-  h.counts.shard_mesh = setup.shard_end - setup.shard_begin;
+  h.counts.shard_mesh = setup.shard_size;
 
   const CellCandidates cc = bin_mesh(setup, opt, progress);
   const std::vector<int64_t>& offset = cc.offset;

@@ -136,6 +136,7 @@ Metadata hedgehog_metadata(const HedgehogOptions& opt, const HedgehogSetup& setu
   add("grid_gamma", opt.grid.gamma.to_string());
   add("units", "d,z,tip_pos [m]; phi,gamma,configs [rad]; vmax [m/s]; dq_max [rad/s]");
   add("shard", std::to_string(opt.shard) + "/" + std::to_string(opt.shards));
+  add("shard_rule", "rows");
   return m;
 }
 

@@ -55,8 +55,9 @@ tkb::Schema make() {
       {"grid_phi", MetaType::range, "rad", "key grid of `phi`"},
       {"grid_gamma", MetaType::range, "rad", "key grid of `gamma`"},
       {"units", MetaType::text, "", "human-readable units"},
-      {"shard", MetaType::text, "", "`K/N`: the mesh index range `[floor((K-1)S/N), floor(KS/N))` of `S = mesh_size` (`1/1` unsharded or merged)",
+      {"shard", MetaType::text, "", "`K/N`: the mesh rows (every value of the last meshed joint, the others fixed; row `r` is mesh indices `[r C, (r+1) C)`, `C` that joint's count) with `r mod N = K-1` (`1/1` unsharded or merged)",
        req, {}, "", true},
+      {"shard_rule", MetaType::choice, "", "how `shard` splits the mesh: `rows` (above); absent in files written before the rule, which took contiguous index ranges and cannot be merged with these", opt, {"rows"}},
       {"merged_from", MetaType::text, "", "merged files only: `N shards`", opt, {}, "", true},
   };
   for (const HedgehogCountKey& c : hedgehog_count_keys())
@@ -68,7 +69,7 @@ tkb::Schema make() {
 
 const std::vector<HedgehogCountKey>& hedgehog_count_keys() {
   static const std::vector<HedgehogCountKey> keys = {
-      {"shard_mesh_size", &HedgehogCounts::shard_mesh, "configurations in this shard's mesh range"},
+      {"shard_mesh_size", &HedgehogCounts::shard_mesh, "configurations in this shard's part of the mesh"},
       {"binned", &HedgehogCounts::binned, "(configuration, cell) pairs whose tip landed in a cell"},
       {"used", &HedgehogCounts::used, "of these, the pairs that also passed the singular-value filter"},
       {"evaluated", &HedgehogCounts::evaluated, "(configuration, cell, direction) triples considered"},

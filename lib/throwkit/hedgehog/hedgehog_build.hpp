@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -43,13 +44,13 @@ struct HedgehogOptions {
   bool cartesian_limit = true;     //!< cap vmax at the limits profile's Cartesian speed
   int keep = 1;                    //!< best configurations kept per cell (K)
   int threads = 0;                 //!< worker threads; 0 = all cores
-  int shard = 1, shards = 1;       //!< build shard K of N (1-based): a contiguous mesh index range
+  int shard = 1, shards = 1;       //!< build shard K of N (1-based), see mesh_shard.hpp
 };
 
 //! How much work a build did (metadata; shards add up except `evaluated` and `solves`).
 struct HedgehogCounts {
   int64_t mesh = 0;        //!< configurations in the whole mesh
-  int64_t shard_mesh = 0;  //!< configurations in this shard's range
+  int64_t shard_mesh = 0;  //!< configurations in this shard's part of the mesh
   int64_t binned = 0;      //!< (configuration, cell) pairs whose tip landed in a cell
   int64_t used = 0;        //!< of these, the ones passing the singular-value filter
   int64_t evaluated = 0;   //!< (configuration, cell, direction) triples considered (used x directions)
@@ -66,7 +67,8 @@ struct HedgehogSetup {
   Eigen::VectorXd dq_limit;             //!< joint speed limits m [rad/s]: |dq_i| <= m_i
   double cap = std::numeric_limits<double>::infinity();  //!< vmax cap [m/s]
   Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();  //!< d and azimuth are measured from here
-  int64_t shard_begin = 0, shard_end = 0;  //!< this shard's mesh index range [begin, end)
+  std::vector<std::pair<int64_t, int64_t>> shard_runs;  //!< this shard's mesh index runs [begin, end)
+  int64_t shard_size = 0;               //!< configurations in shard_runs
   uint64_t memory_estimate = 0;         //!< upper bound of the build's peak memory [bytes]
 };
 
@@ -101,13 +103,13 @@ struct CellCandidates {
   std::vector<int64_t> mesh;    //!< [pairs]
 };
 
-//! Phase 1 of the build: position-only FK of the shard's mesh range, binned by opt.bin.
+//! Phase 1 of the build: position-only FK of the shard's part of the mesh, binned by opt.bin.
 CellCandidates bin_mesh(const HedgehogSetup& setup, const HedgehogOptions& opt, Progress* progress = nullptr);
 
 //! Runs the build. progress (may be null) gets two phases: binning and directions.
 Hedgehog build_hedgehog(const HedgehogSetup& setup, const HedgehogOptions& opt, Progress* progress = nullptr);
 
-//! Slot-wise merge of shards of one build (same grid, keep, dof; disjoint mesh ranges): the
+//! Slot-wise merge of shards of one build (same grid, keep, dof; disjoint parts of the mesh): the
 //! K best by (vmax descending, mesh index ascending), as an unsharded build picks them.
 Hedgehog merge_hedgehogs(const std::vector<Hedgehog>& parts);
 
