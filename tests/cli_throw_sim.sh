@@ -48,7 +48,7 @@ echo "$Q $DQ $target" | "$BIN/make_throwset" "$T/ts.tkb" || fail "make_throwset"
 
 # Into its box.
 run 0 -i "$T/traj.tkb" -o "$T/s.csv" --trace "$T/trace.csv"
-want="throw,row,trial,target_x,target_y,target_z,t_command,t_open,t_release_plan,t_release,release_lag,x,y,z,plan_x,plan_y,plan_z,vx,vy,vz,plan_vx,plan_vy,plan_vz,plan_dir_tcp_x,plan_dir_tcp_y,plan_dir_tcp_z,finger_axis_z,speed_ratio,angle_err_deg,wx,wy,wz,plan_wx,plan_wy,plan_wz,cross_x,cross_y,land_error,first_hit,rest_x,rest_y,rest_z,settled,in_box,t_end,steps"
+want="throw,row,trial,target_x,target_y,target_z,t_command,t_open,t_release_plan,t_release,release_lag,x,y,z,plan_x,plan_y,plan_z,vx,vy,vz,plan_vx,plan_vy,plan_vz,plan_dir_tcp_x,plan_dir_tcp_y,plan_dir_tcp_z,finger_axis_z,speed_ratio,angle_err_deg,wx,wy,wz,plan_wx,plan_wy,plan_wz,cross_x,cross_y,land_error,first_hit,rest_x,rest_y,rest_z,settled,in_box,breach,t_end,steps"
 [ "$(head -1 "$T/s.csv")" = "$want" ] || fail "CSV header: $(head -1 "$T/s.csv")"
 [ "$(col "$T/s.csv" in_box)" = 1 ] || fail "planned throw not in its box: $(cat "$T/s.csv")"
 awk -v e="$(col "$T/s.csv" land_error)" 'BEGIN { exit !(e < 0.01) }' || fail "landing error $(col "$T/s.csv" land_error) m"
@@ -113,6 +113,10 @@ run 2 -i "$T/traj.tkb" --ground-z 0.1
 one_line "ground above the base" "--ground-z: ground height must not be above the robot base"
 run 2 -i "$T/traj.tkb" --ground-z -0.1 --target 1,0,0
 one_line "ground above the floor" "--ground-z: box of outer size 0.29 x 0.29 m at target (1, 0, 0) reaches below the ground"
+run 2 -i "$T/traj.tkb" --box-wall 0
+one_line "no wall" "--box-wall: box wall thickness must be > 0 [m], got 0"
+run 2 -i "$T/traj.tkb" --box-floor -1
+one_line "no floor" "--box-floor: box floor thickness must be > 0 [m], got -1"
 run 2 -i "$T/traj.tkb" --timestep 0
 one_line "timestep" "--timestep: time step must be in (0, 0.01] [s], got 0"
 run 2 -i "$T/traj.tkb" --solref 0.02

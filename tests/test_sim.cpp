@@ -118,6 +118,29 @@ TEST(Sim, DroppedBallCrossesAtClosedFormTime) {
   EXPECT_NEAR(o.rest.z(), target.z() - spec.box.size.z() + spec.object.radius, 2e-3);  // on the floor
 }
 
+TEST(Sim, FastBallGoesThroughAThinFloorAndIsFlagged) {
+  // dropped 3 m, the ball meets the floor at 7.9 m/s and sinks ~5.3 cm into MuJoCo's default soft
+  // contact: a 0.02 m floor is passed (its middle at r + 1 cm), the default 0.1 m floor holds it
+  Kinematics kin(arm().robot);
+  const Eigen::Vector3d tcp = kin.position(ready());
+  const Eigen::Vector3d target(tcp.x(), tcp.y(), tcp.z() - 3.0);
+  for (double floor : {0.02, 0.1}) {
+    SceneSpec spec;
+    spec.box.floor = floor;
+    spec.ground_z = default_ground_z(target.z(), spec.box);
+    const SimModel model(arm().robot, spec, target);
+    ThrowSimulator sim(model, arm().robot);
+    const ThrowOutcome o = sim.run(rest_at(ready(), 2.0, 0.05), ready(), Eigen::VectorXd::Zero(7), target, {}, false);
+    ASSERT_TRUE(o.crossed) << floor;
+    EXPECT_NEAR(o.land_error, 0, 1e-3) << floor;
+    EXPECT_EQ(o.breach, floor < 0.05) << floor;
+    EXPECT_EQ(o.in_box, floor > 0.05) << floor;
+    if (floor < 0.05) {
+      EXPECT_LT(o.rest.z(), target.z() - spec.box.size.z() - floor) << "under the floor";
+    }
+  }
+}
+
 TEST(Sim, HeldBallFollowsTheTcp) {
   const PlannedThrow p = planned_throw();
   const SimModel model(arm().robot, scene_for(p.target), p.target);

@@ -48,6 +48,9 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "                           run, scripts/sim-shard.sh) [every throw]\n"
       "      --target X,Y,Z       box target for every throw [m] [the file's target]\n"
       "      --box-size X,Y,H     inner box size; the floor is H below the target [0.25,0.25,0.15]\n"
+      "      --box-wall T         wall thickness, outside the inner size [m] [0.02]\n"
+      "      --box-floor T        floor thickness, below the inner floor [m] [0.1: a thinner floor\n"
+      "                           lets fast balls through MuJoCo's soft contacts]\n"
       "      --ground-z Z         ground height [m] [0.1 m below the lowest box floor, at most 0]\n"
       "      --radius R           ball radius [m] [0.03]\n"
       "      --mass M             ball mass [kg] [0.06]\n"
@@ -101,7 +104,7 @@ Eigen::Vector3d vec3(const std::string& flag, const std::string& text) {
 
 int body(int argc, char** argv) {
   enum {
-    kThrow = 1000, kThrows, kTarget, kBox, kGround, kRadius, kMass, kFriction, kSolref, kSolimp, kCondim, kStep,
+    kThrow = 1000, kThrows, kTarget, kBox, kBoxWall, kBoxFloor, kGround, kRadius, kMass, kFriction, kSolref, kSolimp, kCondim, kStep,
     kFingerSpeed, kGripperDelay, kReleaseDelay, kSpeedScale, kTrials, kJitter, kNoise, kSeed, kTrace, kFormat, kMaxMem
   };
   cli::RobotOptions robot_opts;
@@ -114,6 +117,7 @@ int body(int argc, char** argv) {
       {{"input", required_argument, 'i'},          {"throw", required_argument, kThrow},
        {"throws", required_argument, kThrows},
        {"target", required_argument, kTarget},     {"box-size", required_argument, kBox},
+       {"box-wall", required_argument, kBoxWall},   {"box-floor", required_argument, kBoxFloor},
        {"ground-z", required_argument, kGround},   {"radius", required_argument, kRadius},
        {"mass", required_argument, kMass},         {"friction", required_argument, kFriction},
        {"solref", required_argument, kSolref},     {"solimp", required_argument, kSolimp},
@@ -153,6 +157,8 @@ int body(int argc, char** argv) {
         have_target = true;
         break;
       case kBox: spec.box.size = vec3("--box-size", arg); break;
+      case kBoxWall: spec.box.wall = cli::parse_double("--box-wall", arg); break;
+      case kBoxFloor: spec.box.floor = cli::parse_double("--box-floor", arg); break;
       case kGround:
         spec.ground_z = cli::parse_double("--ground-z", arg);
         have_ground = true;
@@ -319,6 +325,11 @@ int body(int argc, char** argv) {
                  s.in_box, s.trials, s.trials ? 100.0 * static_cast<double>(s.in_box) / static_cast<double>(s.trials) : 0.0,
                  s.median_error, s.p95_error, s.max_error, s.crossed,
                  skipped ? (", " + std::to_string(skipped) + " throws skipped (box refused)").c_str() : "");
+    if (s.breached)
+      std::fprintf(stderr,
+                   "throw-sim: warning: in %ld trials the ball sank through the box floor or a wall (MuJoCo's soft "
+                   "contact; column breach): raise --box-floor / --box-wall\n",
+                   s.breached);
   }
   if (s.in_box > 0) return 0;
   if (none_left)
@@ -331,7 +342,7 @@ int body(int argc, char** argv) {
 
 // Library quantity -> the flag that sets it.
 const throwkit::cli::FieldFlags kFlags = {
-    {"object_radius", "--radius"},    {"object_mass", "--mass"},          {"box_size", "--box-size"},
+    {"object_radius", "--radius"},    {"object_mass", "--mass"},          {"box_size", "--box-size"}, {"box_wall", "--box-wall"}, {"box_floor", "--box-floor"},
     {"timestep", "--timestep"},       {"friction", "--friction"},         {"solref", "--solref"},
     {"solimp", "--solimp"},           {"condim", "--condim"},             {"finger_speed", "--finger-speed"},
     {"ground_z", "--ground-z"},       {"trials", "--trials"},             {"release_jitter", "--release-jitter"},

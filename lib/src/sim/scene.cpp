@@ -86,6 +86,8 @@ void check_scene(const SceneSpec& s) {
   require(positive(s.box.size.x()) && positive(s.box.size.y()) && positive(s.box.size.z()), "box_size",
           "box size must be three lengths > 0 [m], got " + g6(s.box.size.x()) + "," + g6(s.box.size.y()) + "," +
               g6(s.box.size.z()));
+  require(positive(s.box.wall), "box_wall", "box wall thickness must be > 0 [m], got " + g6(s.box.wall));
+  require(positive(s.box.floor), "box_floor", "box floor thickness must be > 0 [m], got " + g6(s.box.floor));
   require(positive(s.box.size.x() - 2 * s.object.radius) && positive(s.box.size.y() - 2 * s.object.radius), "box_size",
           "box must be wider than the object (diameter " + g6(2 * s.object.radius) + " m)");
   require(positive(s.timestep) && s.timestep <= 0.01, "timestep",
@@ -112,7 +114,7 @@ void check_scene(const SceneSpec& s) {
 }
 
 double default_ground_z(double lowest_target_z, const BoxSpec& box) {
-  return std::min(lowest_target_z - box.size.z() - box.wall - 0.1, 0.0);
+  return std::min(lowest_target_z - box.size.z() - box.floor - 0.1, 0.0);
 }
 
 void check_box_placement(const Eigen::Vector3d& t, const BoxSpec& box, double ground_z) {
@@ -123,7 +125,7 @@ void check_box_placement(const Eigen::Vector3d& t, const BoxSpec& box, double gr
                             ", " + g6(t.y()) + ", " + g6(t.z()) + ")";
   if (std::hypot(dx, dy) < kBaseRadius)
     throw ValueError("box_size", where + " intersects the robot base (radius " + g6(kBaseRadius) + " m about x = y = 0)");
-  if (t.z() - box.size.z() - box.wall < ground_z)
+  if (t.z() - box.size.z() - box.floor < ground_z)
     throw ValueError("ground_z", where + " reaches below the ground at z = " + g6(ground_z) + " m");
 }
 
@@ -141,7 +143,8 @@ std::string scene_mjcf(const RobotModel& robot, const SceneSpec& s, const Eigen:
     << "/>\n";
   // the box: floor and four walls outside the inner size, the opening's centre at the target
   const double hx = s.box.size.x() / 2, hy = s.box.size.y() / 2, h = s.box.size.z(), w = s.box.wall;
-  box_geom(o, "box_floor", t.x(), t.y(), t.z() - h - w / 2, hx + w, hy + w, w / 2, kSceneryBits);
+  const double fl = s.box.floor;
+  box_geom(o, "box_floor", t.x(), t.y(), t.z() - h - fl / 2, hx + w, hy + w, fl / 2, kSceneryBits);
   box_geom(o, "box_wall_xp", t.x() + hx + w / 2, t.y(), t.z() - h / 2, w / 2, hy + w, h / 2, kSceneryBits);
   box_geom(o, "box_wall_xn", t.x() - hx - w / 2, t.y(), t.z() - h / 2, w / 2, hy + w, h / 2, kSceneryBits);
   box_geom(o, "box_wall_yp", t.x(), t.y() + hy + w / 2, t.z() - h / 2, hx, w / 2, h / 2, kSceneryBits);

@@ -113,6 +113,7 @@ BatchSummary summarize(const std::vector<TrialResult>& results, std::size_t thro
       ++s.in_box;
       ++in[k];
     }
+    if (r.outcome.breach) ++s.breached;
     if (r.outcome.crossed) {
       ++s.crossed;
       errors.push_back(r.outcome.land_error);

@@ -84,7 +84,7 @@ SimModel::SimModel(const RobotModel& robot, const SceneSpec& spec, const Eigen::
   // the box geoms' centres relative to the target (as in scene_mjcf), set the same way for every
   // target so that a throw's result does not depend on where the model was compiled
   const double hx = spec.box.size.x() / 2, hy = spec.box.size.y() / 2, h = spec.box.size.z(), w = spec.box.wall;
-  const Eigen::Vector3d offsets[5] = {{0, 0, -h - w / 2}, {hx + w / 2, 0, -h / 2}, {-hx - w / 2, 0, -h / 2},
+  const Eigen::Vector3d offsets[5] = {{0, 0, -h - spec.box.floor / 2}, {hx + w / 2, 0, -h / 2}, {-hx - w / 2, 0, -h / 2},
                                       {0, hy + w / 2, -h / 2}, {0, -hy - w / 2, -h / 2}};
   for (int k = 0; k < 5; ++k) {
     box_geoms_[k] = id_of(m_, mjOBJ_GEOM, kBoxGeoms[k]);

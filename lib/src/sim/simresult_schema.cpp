@@ -9,9 +9,9 @@ namespace {
 tkb::Schema make() {
   using tkb::MetaType;
   const std::vector<tkb::ArraySpec> arrays = {
-      {"results", tkb::DType::f64, 2, "[N, 46]", {},
+      {"results", tkb::DType::f64, 2, "[N, 47]", {},
        "throw-sim's CSV columns (docs/sim.md), `first_hit` as a code (0 none, 1 box_floor, 2 box_wall, 3 "
-       "ground), `settled` and `in_box` as 0/1",
+       "ground), `settled`, `in_box` and `breach` as 0/1",
        "", "one row per simulated trial, in (throw, trial) order"},
   };
   const std::vector<tkb::KeySpec> keys = {

@@ -108,6 +108,7 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
            p.z() + v.squaredNorm() / (2 * spec.gravity) < target.z();
   };
   Eigen::Vector3d prev_pos = Eigen::Vector3d::Constant(kNaN);
+  int slab_side[5] = {0, 0, 0, 0, 0};
   const auto object_pos = [&] { return Eigen::Vector3d(d_->qpos[qo], d_->qpos[qo + 1], d_->qpos[qo + 2]); };
   const auto object_vel = [&] { return Eigen::Vector3d(d_->qvel[vo], d_->qvel[vo + 1], d_->qvel[vo + 2]); };
   const auto mark_release = [&](double t) {
@@ -178,6 +179,27 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
     }
     if (arm_contact) mark_release(tn);
     const Eigen::Vector3d pos = object_pos();
+    // Breach: the centre, inside a box slab, crosses the slab's middle (MuJoCo then pushes it out
+    // of the far side). slab_side[b]: which half of slab b the centre entered (0 = outside it).
+    for (int b = 0; b < 5; ++b) {
+      const int gid = model_.box_geoms_[b];
+      const mjtNum* c = d_->geom_xpos + 3 * gid;
+      const mjtNum* half = m->geom_size + 3 * gid;
+      int thin = 0;
+      bool inside = true;
+      for (int a = 0; a < 3; ++a) {
+        inside = inside && std::abs(pos(a) - c[a]) < half[a];
+        if (half[a] < half[thin]) thin = a;
+      }
+      const int now = pos(thin) >= c[thin] ? 1 : -1;
+      if (!inside) {
+        slab_side[b] = 0;
+      } else if (slab_side[b] == 0) {
+        slab_side[b] = now;
+      } else if (slab_side[b] != now) {
+        out.breach = true;
+      }
+    }
     if (!out.crossed && prev_pos.z() >= target.z() && pos.z() < target.z() && tn > out.t_release) {
       const double a = (prev_pos.z() - target.z()) / (prev_pos.z() - pos.z());
       out.crossed = true;

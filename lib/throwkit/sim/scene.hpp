@@ -29,7 +29,13 @@ struct ObjectSpec {
 //! The open box: inner size, its opening's centre at the target, the floor `depth` below.
 struct BoxSpec {
   Eigen::Vector3d size{0.25, 0.25, 0.15};  //!< inner x, y extent and wall height (depth) [m]
-  double wall = 0.02;                      //!< wall and floor thickness, outside the inner size [m]
+  double wall = 0.02;  //!< wall thickness, outside the inner size [m]
+  //! Floor thickness, below the inner floor [m]. Thick because MuJoCo's contacts are soft: with
+  //! its default solref/solimp a ball arriving at v sinks up to about v·0.007 s into a geom
+  //! (critically damped, time constant 0.02 s), and once its centre passes a slab's middle it is
+  //! pushed out of the far side. 0.1 m holds a ball of r = 0.03 m up to about 11 m/s; a 0.02 m
+  //! floor let half of the grid's throws through (docs/sim.md).
+  double floor = 0.1;
 };
 
 //! The gripper: the fingers open at `finger_speed` each from holding the ball to `max_opening`.

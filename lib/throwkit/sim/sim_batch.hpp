@@ -62,6 +62,7 @@ double batch_memory(const std::vector<trajectory::TrajectoryRecord>& records, co
 //! Success statistics of a batch.
 struct BatchSummary {
   long trials = 0, in_box = 0, crossed = 0;
+  long breached = 0;  //!< trials whose ball sank through a box slab (ThrowOutcome::breach)
   double median_error = 0, p95_error = 0, max_error = 0;  //!< landing error at the target height [m]
   std::vector<double> rate;  //!< per throw: share of its trials in the box (NaN: not simulated)
 };

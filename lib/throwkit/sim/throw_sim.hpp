@@ -77,6 +77,10 @@ struct ThrowOutcome {
   //! rest inside (with MuJoCo's default condim 3 a ball rolls without rolling resistance and may
   //! take long to rest).
   bool in_box = false;
+  //! The ball's centre went into the box's floor or a wall past the slab's middle: the soft
+  //! contact let it sink deeper than the slab can hold, and MuJoCo pushes it out of the far side.
+  //! Thicker slabs (BoxSpec) or a stiffer solref fix that; such a row is not physics.
+  bool breach = false;
   double t_end = 0;          //!< simulated time at the end [s]
   long steps = 0;
   std::vector<TracePoint> trace;  //!< every step, when asked for
