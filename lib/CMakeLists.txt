@@ -70,6 +70,7 @@ add_library(throwkit SHARED
   src/flip/flipset.cpp
   src/flip/flipset_schema.cpp
   # trajectory
+  src/trajectory/hand_roll.cpp
   src/trajectory/jerk_profile.cpp
   src/trajectory/throw_trajectory.cpp
   src/trajectory/throw_selection.cpp

@@ -74,10 +74,11 @@ print("  first hit of the misses:", dict(Counter(x["first_hit"] for x in miss)))
 PYEOF
 
 if command -v gnuplot >/dev/null; then
+  n=$(($(wc -l <"$OUT/nominal.csv") - 1))
   gnuplot <<GP
 set terminal pngcairo size 800,500
 set output "$OUT/sim_jitter.png"
-set title "throw-sim: share of the 275 feasible grid throws in the 0.25 m box"
+set title "throw-sim: share of the $n feasible grid throws in the 0.25 m box"
 set xlabel "release timing error, standard deviation of the open command [ms]"
 set ylabel "in the box [%]"
 set yrange [0:100]

@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "throwkit/robot/kinematics.hpp"
+#include "throwkit/trajectory/hand_roll.hpp"
 #include "throwkit/trajectory/trajectory_csv.hpp"
 #include "throwkit/trajectory/trajectory_file.hpp"
 
@@ -584,4 +585,61 @@ TEST(Trajectory, ReleasesNearPositionLimits) {
   std::printf("near the position limits: joint-only %d planned / %d refused, Cartesian %d / %d\n", planned[0],
               refused[0], planned[1], refused[1]);
   EXPECT_GE(planned[0], 10);
+}
+
+TEST(HandRoll, TurnsOnlyTheLastJointAndPutsTheDriftBetweenTheFingers) {
+  const Planner planner(arm().chain, arm().lim, [] {
+    PlanOptions o;
+    o.time_grid = 1e-3;
+    return o;
+  }());
+  Kinematics kin(arm().robot);  // KDL: a path independent of RevoluteChain
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, 7);
+  int turned = 0;
+  for (const Release& r0 : random_releases(24, 77)) {
+    const Eigen::VectorXd dq = r0.dq * 0.5;
+    RolledPlan p;
+    try {
+      p = plan_rolled(planner, arm().chain, ready(), r0.q, dq, kStandardGravity);
+    } catch (const Error&) {
+      continue;  // infeasible release state
+    }
+    ASSERT_NE(p.roll, Roll::not_applicable) << "the Panda's tip lies on joint 7's axis";
+    if (p.roll != Roll::turned) continue;
+    ++turned;
+    // only joint 7 moved, within its limits; the tip's release position and velocity unchanged
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(p.q_r(i), r0.q(i));
+    EXPECT_NEAR(p.q_r(6) - r0.q(6), p.turn, 1e-15);
+    EXPECT_LE(std::fabs(p.turn), M_PI);
+    EXPECT_GE(p.q_r(6), arm().lim.q_min(6));
+    EXPECT_LE(p.q_r(6), arm().lim.q_max(6));
+    kin.jacobian(r0.q, J);
+    const Eigen::Vector3d p0 = kin.position(r0.q), v0 = J.topRows<3>() * dq;
+    kin.jacobian(p.q_r, J);
+    EXPECT_LT((kin.position(p.q_r) - p0).norm(), 1e-12);
+    EXPECT_LT((J.topRows<3>() * dq - v0).norm(), 1e-12);
+    // the trajectory reaches the turned release state
+    const ArmState at = p.tr.at(p.tr.t_release);
+    EXPECT_LT((at.q - p.q_r).norm(), 1e-9);
+    EXPECT_LT((at.dq - dq).norm(), 1e-9);
+    // where the freed ball has drifted 2 cm from the braking tip, the drift has no component
+    // along the fingers' axis (the tip frame's y), measured on the rolled trajectory
+    bool found = false;
+    for (double s = 1e-3; s <= kRollHorizon + 1e-12 && !found; s += 1e-3) {
+      const Eigen::Isometry3d hand = kin.pose(p.tr.at(p.tr.t_release + s).q);
+      const Eigen::Vector3d drift = p0 + v0 * s + 0.5 * Eigen::Vector3d(0, 0, -kStandardGravity) * s * s - hand.translation();
+      if (drift.norm() < kRollClearance) continue;
+      found = true;
+      EXPECT_LT(std::fabs((hand.linear().transpose() * drift).y()), 1e-9) << "drift " << drift.transpose();
+    }
+    EXPECT_TRUE(found);
+  }
+  EXPECT_GE(turned, 5) << "too few rolled throws to test";
+}
+
+TEST(HandRoll, TurnWithinLimitsPrefersTheSmallest) {
+  EXPECT_DOUBLE_EQ(*roll_within(0, 0.3, -2.9, 2.9), 0.3);
+  EXPECT_DOUBLE_EQ(*roll_within(2.8, 0.3, -2.9, 2.9), 0.3 - M_PI);  // +0.3 leaves the range
+  EXPECT_DOUBLE_EQ(*roll_within(-2.8, -1.4, -2.9, 2.9), -1.4 + M_PI);
+  EXPECT_FALSE(roll_within(0, 1.0, -0.5, 0.5).has_value());
 }

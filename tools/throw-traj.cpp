@@ -18,6 +18,7 @@
 #include "throwkit/robot/revolute_chain.hpp"
 #include "throwkit/robot/robot.hpp"
 #include "throwkit/trajectory/throw_selection.hpp"
+#include "throwkit/trajectory/hand_roll.hpp"
 #include "throwkit/trajectory/throw_trajectory.hpp"
 #include "throwkit/trajectory/release_input.hpp"
 #include "throwkit/trajectory/trajectory_csv.hpp"
@@ -57,7 +58,12 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "                           sample [1000]\n"
       "      --release-delay S    gripper open command S seconds before release, 0..10 [s] [0]\n"
       "      --no-cartesian-limit joint limits only (Cartesian peaks are still reported)\n"
-      "      --select duration    per target keep the throw with the shortest approach [keep all]\n",
+      "      --select duration    per target keep the throw with the shortest approach [keep all]\n"
+      "      --roll R             'drift': turn the last joint at release so that the fingers' axis\n"
+      "                           is across the ball's drift from the braking hand (the ball leaves\n"
+      "                           between the fingers; docs/trajectory.md); 'keep': plan to q as\n"
+      "                           given; 'auto': drift for THROWSET rows, keep for --q and for\n"
+      "                           FLIPSET rows (a flip is never rolled) [auto]\n",
       cli::row_formats().names().c_str());
   std_opts.help(out);
   std::fputs(
@@ -78,7 +84,7 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
 }
 
 int body(int argc, char** argv) {
-  enum { kRow = 1000, kQ, kDq, kStart, kCsv, kRate, kDelay, kNoCart, kSelect, kFormat };
+  enum { kRow = 1000, kQ, kDq, kStart, kCsv, kRate, kDelay, kNoCart, kSelect, kFormat, kRoll };
   cli::RobotOptions robot_opts;
   cli::OutputOptions std_opts("TRAJECTORY .tkb with every planned throw [none]", "no progress bar or per-throw lines on stderr");
   cli::OptionParser args("throw-traj",
@@ -87,13 +93,15 @@ int body(int argc, char** argv) {
                           {"start", required_argument, kStart}, {"csv", required_argument, kCsv},
                           {"samples", required_argument, kCsv}, {"format", required_argument, kFormat},
                           {"rate", required_argument, kRate}, {"release-delay", required_argument, kDelay},
-                          {"no-cartesian-limit", no_argument, kNoCart}, {"select", required_argument, kSelect}},
+                          {"no-cartesian-limit", no_argument, kNoCart}, {"select", required_argument, kSelect},
+                          {"roll", required_argument, kRoll}},
                          {&robot_opts, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); }, "i:");
 
   std::string input, csv, qtext, dqtext, starttext, rate_text, delay_text;
   long row = -1;
   double rate = 1000, delay = 0;
   bool cartesian = true, select = false, have_format = false;
+  std::string roll = "auto";
   throwkit::RowFormat format = throwkit::RowFormat::csv;
   int c;
   while ((c = args.next(argc, argv)) != -1) {
@@ -117,6 +125,11 @@ int body(int argc, char** argv) {
       case kFormat:
         format = cli::row_formats().parse("--format", arg);
         have_format = true;
+        break;
+      case kRoll:
+        if (arg != "auto" && arg != "drift" && arg != "keep")
+          throw usage_error("--roll: '" + arg + "' is not auto, drift or keep");
+        roll = arg;
         break;
       case kSelect:
         // One selection only; its message names it ("is not a selection (duration)").
@@ -170,7 +183,9 @@ int body(int argc, char** argv) {
   o.cartesian = cartesian;
   o.release_delay = delay;
   o.time_grid = 1 / rate;
-  const tj::Planner planner(throwkit::RevoluteChain::from_kdl(robot.chain()), tj::ArmLimits::from(robot, setup.profile), o);
+  const throwkit::RevoluteChain chain = throwkit::RevoluteChain::from_kdl(robot.chain());
+  const tj::Planner planner(chain, tj::ArmLimits::from(robot, setup.profile), o);
+  long turned = 0;
   std::vector<tj::TrajectoryRecord> recs;
   long failed = 0;
   // A bar with ETA on a terminal once a batch has taken a second; silent otherwise.
@@ -185,7 +200,14 @@ int body(int argc, char** argv) {
     rec.dq_r = r.dq;
     rec.target = r.target;
     try {
-      rec.tr = planner.plan(start, r.q, r.dq);
+      if (r.ball && (roll == "drift" || (roll == "auto" && !input.empty()))) {
+        tj::RolledPlan p = tj::plan_rolled(planner, chain, start, r.q, r.dq, tj::kStandardGravity);
+        rec.tr = std::move(p.tr);
+        rec.q_r = p.q_r;
+        if (p.roll == tj::Roll::turned) ++turned;
+      } else {
+        rec.tr = planner.plan(start, r.q, r.dq);
+      }
     } catch (const Error& e) {
       // a single --q/--dq state ends the run with its own status; the start is the caller's for
       // every row: stop at once; a row of a file is reported and the batch goes on
@@ -227,8 +249,8 @@ int body(int argc, char** argv) {
   if (!output.empty()) tj::make_trajectory_writer(recs, m).write(output);
   if (!csv.empty()) tj::write_trajectory_csv(csv, recs, rate, format);
   if (!quiet)
-    std::fprintf(stderr, "throw-traj: %zu trajectories of %zu release states (%ld infeasible)%s\n", recs.size(),
-                 rows.size(), failed, select ? ", shortest approach per target" : "");
+    std::fprintf(stderr, "throw-traj: %zu trajectories of %zu release states (%ld infeasible, %ld with the hand rolled)%s\n",
+                 recs.size(), rows.size(), failed, turned, select ? ", shortest approach per target" : "");
   return 0;
 }
 

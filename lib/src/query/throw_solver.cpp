@@ -10,6 +10,7 @@
 #include "throwkit/lp/speed_dual.hpp"
 #include "throwkit/lp/velocity_lp.hpp"
 #include "throwkit/query/throw_geometry.hpp"
+#include "throwkit/robot/hand_symmetry.hpp"
 
 namespace throwkit::query {
 
@@ -28,13 +29,6 @@ constexpr double kAlignDot = 0.999;       // joint 7 axis counts as the hand's z
 
 bool within(double x, double lo, double hi) { return x >= lo - kLimitSlack && x <= hi + kLimitSlack; }
 
-// Folds an angle into (-pi/2, pi/2]: the opening faces both ways along the hand's x axis.
-double fold_half(double a) {
-  a = wrap_angle(a);
-  if (a > M_PI / 2) a -= M_PI;
-  if (a <= -M_PI / 2) a += M_PI;
-  return a;
-}
 
 }  // namespace
 
@@ -352,7 +346,7 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
     qr = q;
     const double dot = m.J0.block<3, 1>(3, n - 1).dot(pose.R.col(2));
     if (std::fabs(dot) > kAlignDot && std::hypot(vh.x(), vh.y()) > 1e-12) {
-      qr(n - 1) += (dot > 0 ? 1 : -1) * fold_half(std::atan2(vh.y(), vh.x()));
+      qr(n - 1) += (dot > 0 ? 1 : -1) * fold_half_turn(std::atan2(vh.y(), vh.x()));
       if (!within(qr(n - 1), m.lim.q_min(n - 1), m.lim.q_max(n - 1))) {
         last = Drop::joint7_limit;
         continue;

@@ -51,6 +51,7 @@ std::vector<ReleaseRow> read_release_states(const std::string& path, const Robot
   for (long r = first; r < last; ++r) {
     ReleaseRow t;
     t.row = r;
+    t.ball = f.kind() == kKindThrowset;
     t.q.resize(dof);
     t.dq.resize(dof);
     for (int i = 0; i < dof; ++i) {

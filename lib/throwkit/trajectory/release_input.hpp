@@ -20,6 +20,7 @@ struct ReleaseRow {
   long row = 0;  //!< 0-based row in the file
   Eigen::VectorXd q, dq;  //!< release state [rad, rad/s]
   Eigen::Vector3d target;  //!< target point [m] (NaN when the file has no target columns)
+  bool ball = true;        //!< a point-mass throw (THROWSET); false for a FLIPSET's bottle flip
 };
 
 //! Reads every row (or only row `only` when >= 0) of PATH for `robot`'s arm. Errors (file_error,
