@@ -185,7 +185,7 @@ int body(int argc, char** argv) {
   o.time_grid = 1 / rate;
   const throwkit::RevoluteChain chain = throwkit::RevoluteChain::from_kdl(robot.chain());
   const tj::Planner planner(chain, tj::ArmLimits::from(robot, setup.profile), o);
-  long turned = 0;
+  long turned = 0, into_palm = 0;
   std::vector<tj::TrajectoryRecord> recs;
   long failed = 0;
   // A bar with ETA on a terminal once a batch has taken a second; silent otherwise.
@@ -205,6 +205,12 @@ int body(int argc, char** argv) {
         rec.tr = std::move(p.tr);
         rec.q_r = p.q_r;
         if (p.roll == tj::Roll::turned) ++turned;
+        if (p.drift_tip.z() < 0) {  // NaN (no drift found) compares false
+          ++into_palm;
+          if (!quiet)
+            std::fprintf(stderr, "throw-traj: row %ld: warning: the freed ball drifts towards the palm (drift %.3g, %.3g, %.3g m in the hand's frame): the hand may carry it\n",
+                         r.row, p.drift_tip.x(), p.drift_tip.y(), p.drift_tip.z());
+        }
       } else {
         rec.tr = planner.plan(start, r.q, r.dq);
       }
@@ -249,8 +255,8 @@ int body(int argc, char** argv) {
   if (!output.empty()) tj::make_trajectory_writer(recs, m).write(output);
   if (!csv.empty()) tj::write_trajectory_csv(csv, recs, rate, format);
   if (!quiet)
-    std::fprintf(stderr, "throw-traj: %zu trajectories of %zu release states (%ld infeasible, %ld with the hand rolled)%s\n",
-                 recs.size(), rows.size(), failed, turned, select ? ", shortest approach per target" : "");
+    std::fprintf(stderr, "throw-traj: %zu trajectories of %zu release states (%ld infeasible, %ld with the hand rolled, %ld drifting into the palm)%s\n",
+                 recs.size(), rows.size(), failed, turned, into_palm, select ? ", shortest approach per target" : "");
   return 0;
 }
 

@@ -14,7 +14,7 @@ constexpr double kRollStep = 1e-3;    // [s] drift sampled at the controller's r
 }  // namespace
 
 std::optional<double> release_roll(const RevoluteChain& chain, const ThrowTrajectory& tr, const Eigen::VectorXd& q_r,
-                                   const Eigen::VectorXd& dq_r, double gravity) {
+                                   const Eigen::VectorXd& dq_r, double gravity, Eigen::Vector3d* drift_tip) {
   const int n = chain.dof();
   Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, n);
   Rigid tip;
@@ -30,6 +30,7 @@ std::optional<double> release_roll(const RevoluteChain& chain, const ThrowTrajec
     const Eigen::Vector3d drift = p0 + v0 * s + 0.5 * g * s * s - hand.t;
     if (drift.norm() < kRollClearance) continue;
     const Eigen::Vector3d d = hand.R.transpose() * drift;  // in the tip frame at that instant
+    if (drift_tip) *drift_tip = d;
     if (std::hypot(d.x(), d.y()) < 1e-12) return 0.0;      // straight out of the fingertips
     // turning the hand by a about its z puts the drift's x-y part on the turned x axis
     return (dot > 0 ? 1 : -1) * fold_half_turn(std::atan2(d.y(), d.x()));
@@ -63,7 +64,7 @@ RolledPlan plan_rolled(const Planner& planner, const RevoluteChain& chain, const
   RolledPlan out;
   out.tr = planner.plan(start, q_r, dq_r);
   out.q_r = q_r;
-  const std::optional<double> d = release_roll(chain, out.tr, q_r, dq_r, gravity);
+  const std::optional<double> d = release_roll(chain, out.tr, q_r, dq_r, gravity, &out.drift_tip);
   if (!d) {
     out.roll = Roll::not_applicable;
     return out;

@@ -7,6 +7,7 @@
 // away from the hand, measured on the planned trajectory.
 #pragma once
 
+#include <limits>
 #include <optional>
 
 #include <Eigen/Core>
@@ -30,8 +31,9 @@ constexpr double kRollHorizon = 0.2;
 //! `tr` is the trajectory planned to (q_r, dq_r); the ball flies from the tip's release state
 //! under `gravity` [m/s^2] along -z. The tip's motion after release does not depend on the last
 //! joint's angle, so the same trajectory re-planned to the turned q_r has the same drift.
+//! drift_tip (when given and a drift is found) gets that drift in the tip frame before the turn [m].
 std::optional<double> release_roll(const RevoluteChain& chain, const ThrowTrajectory& tr, const Eigen::VectorXd& q_r,
-                                   const Eigen::VectorXd& dq_r, double gravity);
+                                   const Eigen::VectorXd& dq_r, double gravity, Eigen::Vector3d* drift_tip = nullptr);
 
 //! Of delta, delta - pi and delta + pi, the smallest turn that keeps q_last + turn within
 //! [lo, hi] (the fingers are symmetric), or nothing.
@@ -47,6 +49,9 @@ struct RolledPlan {
   Eigen::VectorXd q_r;  //!< the release configuration planned to (q_r with the last joint turned)
   double turn = 0;      //!< added to the last joint [rad]
   Roll roll = Roll::kept;
+  //! The ball's drift from the tip where it reaches kRollClearance, in the tip frame before the
+  //! turn [m] (NaN when none was found); its z < 0 means the ball drifts into the palm.
+  Eigen::Vector3d drift_tip = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 //! Plans to (q_r, dq_r) (errors as Planner::plan), then, when release_roll gives a turn of more
