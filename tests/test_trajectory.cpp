@@ -521,7 +521,9 @@ TEST(Trajectory, ReproducerReleaseStatesArePlanned) {
       SCOPED_TRACE("row " + std::to_string(k));
       check_joint_limits(tr, ready(), r);
       EXPECT_GE(tr.approach(), tr.approach_bound - 1e-12);
-      if (p == &cart) EXPECT_LE(tr.peaks.worst_ratio, 1.0);
+      if (p == &cart) {
+        EXPECT_LE(tr.peaks.worst_ratio, 1.0);
+      }
       std::printf("  row %d %s: approach %.4f s (bound %.4f s, gap %.1f %%), braking %.4f s, scale %.3f/%.3f\n", k,
                   p == &cart ? "cartesian " : "joint-only", tr.approach(), tr.approach_bound,
                   100 * (tr.approach() / tr.approach_bound - 1), tr.braking(), tr.scale_approach, tr.scale_brake);
@@ -564,7 +566,9 @@ TEST(Trajectory, ReleasesNearPositionLimits) {
         SCOPED_TRACE("release " + std::to_string(k));
         check_joint_limits(tr, ready(), r);
         EXPECT_GE(tr.approach(), tr.approach_bound - 1e-12);
-        if (m) EXPECT_LE(tr.peaks.worst_ratio, 1.0);
+        if (m) {
+          EXPECT_LE(tr.peaks.worst_ratio, 1.0);
+        }
       } catch (const Error& e) {
         EXPECT_EQ(e.code(), Exit::no_solution) << e.what();
         // a joint-only refusal must be a true one: some joint has less room behind its release
@@ -576,7 +580,9 @@ TEST(Trajectory, ReleasesNearPositionLimits) {
           const double ahead = v > 0 ? L.q_max[i] - r.q[i] : r.q[i] - L.q_min[i];
           if (v != 0 && std::min(behind, ahead) < 1.1 * need) necessary = true;
         }
-        if (!m) EXPECT_TRUE(necessary) << e.what();
+        if (!m) {
+          EXPECT_TRUE(necessary) << e.what();
+        }
         if (refused[0] + refused[1] < 6) std::printf("  refused (%s): %s\n", m ? "Cartesian" : "joint-only", e.what());
         ++refused[m];
       }
