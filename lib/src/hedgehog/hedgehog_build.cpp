@@ -385,7 +385,7 @@ CellCandidates bin_mesh(const HedgehogSetup& setup, const HedgehogOptions& opt, 
   std::vector<int64_t> run_pos(runs.size() + 1, 0);  // shard position of each run's start
   for (size_t r = 0; r < runs.size(); ++r) run_pos[r + 1] = run_pos[r] + (runs[r].second - runs[r].first);
   const int64_t shard_mesh = run_pos.back();
-  // Calls f(index, position in the chunk) over the chunk's pieces, run by run.
+  // Calls f(begin, end, position of begin in the chunk) for the pieces of chunk ci, run by run.
   auto for_chunk_pieces = [&](int64_t ci, auto&& f) {
     const int64_t pb = ci * kChunk, pe = std::min(shard_mesh, pb + kChunk);
     size_t r = static_cast<size_t>(std::upper_bound(run_pos.begin(), run_pos.end(), pb) - run_pos.begin()) - 1;
