@@ -17,13 +17,16 @@ void check_state(const trajectory::ThrowTrajectory& tr, double t, const JointLim
   constexpr double kTol = 1e-6;
   const trajectory::ArmState s = tr.at(t);
   for (int i = 0; i < tr.dof(); ++i) {
-    const std::string where = "throw " + std::to_string(k) + ": joint " + std::to_string(i + 1) + " (" +
-                              robot.joint_names()[static_cast<std::size_t>(i)] + ") at t = " + g6(t) + " s";
+    // the message is built only for a refusal: this runs for every joint at every sample
+    const auto where = [&] {
+      return "throw " + std::to_string(k) + ": joint " + std::to_string(i + 1) + " (" +
+             robot.joint_names()[static_cast<std::size_t>(i)] + ") at t = " + g6(t) + " s";
+    };
     if (s.q[i] < lim.q_min[i] - kTol || s.q[i] > lim.q_max[i] + kTol)
-      throw file_error(path, where + " is at " + g6(s.q[i]) + " rad, outside its position limits [" +
+      throw file_error(path, where() + " is at " + g6(s.q[i]) + " rad, outside its position limits [" +
                                  g6(lim.q_min[i]) + ", " + g6(lim.q_max[i]) + "] rad");
     if (std::abs(s.dq[i]) > lim.dq_max[i] + kTol)
-      throw file_error(path, where + " moves at " + g6(s.dq[i]) + " rad/s, beyond its velocity limit " +
+      throw file_error(path, where() + " moves at " + g6(s.dq[i]) + " rad/s, beyond its velocity limit " +
                                  g6(lim.dq_max[i]) + " rad/s");
   }
 }
