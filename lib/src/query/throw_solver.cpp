@@ -25,10 +25,8 @@ namespace {
 constexpr double kLimitSlack = 1e-12;     // [rad]: rounding of a turned joint at its limit
 constexpr double kShootTol = 1e-10;       // [m]: drag shooting stops when the range is this close
 constexpr double kMaxShootSpeed = 100.0;  // [m/s]: no throw of an arm is faster
-constexpr double kAlignDot = 0.999;       // joint 7 axis counts as the hand's z axis above this |cos|
 
 bool within(double x, double lo, double hi) { return x >= lo - kLimitSlack && x <= hi + kLimitSlack; }
-
 
 }  // namespace
 
@@ -345,8 +343,8 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
     Eigen::VectorXd& qr = m.qr;
     qr = q;
     const double dot = m.J0.block<3, 1>(3, n - 1).dot(pose.R.col(2));
-    if (std::fabs(dot) > kAlignDot && std::hypot(vh.x(), vh.y()) > 1e-12) {
-      qr(n - 1) += (dot > 0 ? 1 : -1) * fold_half_turn(std::atan2(vh.y(), vh.x()));
+    if (std::fabs(dot) > kHandAxisAlignDot && std::hypot(vh.x(), vh.y()) > 1e-12) {
+      qr(n - 1) += turn_to_hand_x(vh.x(), vh.y(), dot);
       if (!within(qr(n - 1), m.lim.q_min(n - 1), m.lim.q_max(n - 1))) {
         last = Drop::joint7_limit;
         continue;

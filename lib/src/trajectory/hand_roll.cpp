@@ -8,7 +8,6 @@
 namespace throwkit::trajectory {
 
 namespace {
-constexpr double kAlignDot = 0.999;   // the last joint's axis counts as the tip's z axis above this |cos|
 constexpr double kRollStep = 1e-3;    // [s] drift sampled at the controller's rate
 
 }  // namespace
@@ -21,7 +20,7 @@ std::optional<double> release_roll(const RevoluteChain& chain, const ThrowTrajec
   chain.jacobian(q_r.data(), tip, J);
   if (J.block<3, 1>(0, n - 1).norm() > 1e-12) return std::nullopt;  // the last joint moves the tip
   const double dot = J.block<3, 1>(3, n - 1).dot(tip.R.col(2));
-  if (std::fabs(dot) < kAlignDot) return std::nullopt;
+  if (std::fabs(dot) < kHandAxisAlignDot) return std::nullopt;
   const Eigen::Vector3d p0 = tip.t, v0 = J.topRows<3>() * dq_r;
   const Eigen::Vector3d g(0, 0, -gravity);
   for (double s = kRollStep; s <= kRollHorizon + 1e-12; s += kRollStep) {
@@ -32,8 +31,7 @@ std::optional<double> release_roll(const RevoluteChain& chain, const ThrowTrajec
     const Eigen::Vector3d d = hand.R.transpose() * drift;  // in the tip frame at that instant
     if (drift_tip) *drift_tip = d;
     if (std::hypot(d.x(), d.y()) < 1e-12) return 0.0;      // straight out of the fingertips
-    // turning the hand by a about its z puts the drift's x-y part on the turned x axis
-    return (dot > 0 ? 1 : -1) * fold_half_turn(std::atan2(d.y(), d.x()));
+    return turn_to_hand_x(d.x(), d.y(), dot);
   }
   return std::nullopt;
 }
@@ -46,17 +44,6 @@ std::optional<double> roll_within(double q_last, double delta, double lo, double
     if (!best || std::fabs(c) < std::fabs(*best)) best = c;
   }
   return best;
-}
-
-const char* roll_name(Roll r) {
-  switch (r) {
-    case Roll::turned: return "turned";
-    case Roll::kept: return "kept";
-    case Roll::not_applicable: return "not_applicable";
-    case Roll::out_of_limits: return "out_of_limits";
-    case Roll::replan_failed: return "replan_failed";
-  }
-  return "?";
 }
 
 RolledPlan plan_rolled(const Planner& planner, const RevoluteChain& chain, const Eigen::VectorXd& start,

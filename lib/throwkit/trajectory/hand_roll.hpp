@@ -41,7 +41,6 @@ std::optional<double> roll_within(double q_last, double delta, double lo, double
 
 //! What plan_rolled did.
 enum class Roll { turned, kept, not_applicable, out_of_limits, replan_failed };
-const char* roll_name(Roll r);
 
 //! A trajectory with the hand rolled for the release.
 struct RolledPlan {
