@@ -79,6 +79,7 @@ add_library(throwkit SHARED
   src/trajectory/trajectory_file.cpp
   src/trajectory/trajectory_schema.cpp
   # sim
+  src/sim/flip_targets.cpp
   src/sim/scene.cpp
   src/sim/sim_batch.cpp
   src/sim/sim_model.cpp

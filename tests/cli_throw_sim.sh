@@ -3,7 +3,9 @@
 # THROWSET row -> throw-traj -> TRAJECTORY) lands in its box; at 0.9 x the release speed it
 # misses (exit 1); CSV header, JSON Lines, --trace, --trials with jitter (reproducible per seed);
 # bad inputs: another robot's trajectory, a trajectory outside the joint limits, a box on the
-# robot base, bad contact values -- one line and their exit statuses.
+# robot base, bad contact values -- one line and their exit statuses. A bottle flip from flip-solve
+# (FLIPSET -> throw-traj -> throw-sim --flipset) stands upright; a FLIPSET that does not match the
+# trajectories, or ball-scene options with --flipset, are refused.
 set -u
 BIN=$1
 SHARE=$2
@@ -48,7 +50,7 @@ echo "$Q $DQ $target" | "$BIN/make_throwset" "$T/ts.tkb" || fail "make_throwset"
 
 # Into its box.
 run 0 -i "$T/traj.tkb" -o "$T/s.csv" --trace "$T/trace.csv"
-want="throw,row,trial,target_x,target_y,target_z,t_command,t_open,t_release_plan,t_release,release_lag,x,y,z,plan_x,plan_y,plan_z,vx,vy,vz,plan_vx,plan_vy,plan_vz,plan_dir_tcp_x,plan_dir_tcp_y,plan_dir_tcp_z,finger_axis_z,speed_ratio,angle_err_deg,wx,wy,wz,plan_wx,plan_wy,plan_wz,cross_x,cross_y,land_error,first_hit,rest_x,rest_y,rest_z,settled,in_box,breach,t_end,steps"
+want="throw,row,trial,target_x,target_y,target_z,t_command,t_open,t_release_plan,t_release,release_lag,x,y,z,plan_x,plan_y,plan_z,vx,vy,vz,plan_vx,plan_vy,plan_vz,plan_dir_tcp_x,plan_dir_tcp_y,plan_dir_tcp_z,finger_axis_z,speed_ratio,angle_err_deg,wx,wy,wz,plan_wx,plan_wy,plan_wz,cross_x,cross_y,land_error,first_hit,rest_x,rest_y,rest_z,settled,in_box,breach,tilt_deg,upright,t_end,steps"
 [ "$(head -1 "$T/s.csv")" = "$want" ] || fail "CSV header: $(head -1 "$T/s.csv")"
 [ "$(col "$T/s.csv" in_box)" = 1 ] || fail "planned throw not in its box: $(cat "$T/s.csv")"
 awk -v e="$(col "$T/s.csv" land_error)" 'BEGIN { exit !(e < 0.01) }' || fail "landing error $(col "$T/s.csv" land_error) m"
@@ -131,6 +133,29 @@ one_line "no target" "has no target"
 run 3 -i "$T/ts.tkb"
 run 2
 one_line "no input" "give the trajectory file with -i FILE"
+
+# A bottle flip of the report's grid (joint limits only, as the report simulated its flips).
+FQ=0,-1.5628,0,-2.2718,0,2.8825,0.785398
+"$BIN/flip-solve" --q "$FQ" --no-cartesian-limit --flipset "$T/f.tkb" -q >/dev/null 2>&1 || fail "flip-solve"
+"$BIN/throw-traj" -i "$T/f.tkb" --no-cartesian-limit -o "$T/ftraj.tkb" -q || fail "throw-traj FLIPSET"
+run 0 -i "$T/ftraj.tkb" --flipset "$T/f.tkb" -o "$T/f.csv"
+[ "$(col "$T/f.csv" upright)" = 1 ] || fail "the flip does not stand: $(cat "$T/f.csv")"
+[ "$(col "$T/f.csv" first_hit)" = ground ] || fail "the flip's first contact: $(col "$T/f.csv" first_hit)"
+awk -v e="$(col "$T/f.csv" land_error)" 'BEGIN { exit !(e < 0.01) }' || fail "flip landing error $(col "$T/f.csv" land_error) m"
+grep -q '1 of 1 trials upright' "$T/err" || fail "flip summary: $(cat "$T/err")"
+[ -z "$(col "$T/s.csv" upright)" ] || fail "a ball row has an upright value"
+run 2 -i "$T/ftraj.tkb" --flipset "$T/f.tkb" --box-size 0.3,0.3,0.1
+one_line "--flipset with --box-size" "--box-size: a bottle flip (--flipset) has no box"
+run 2 -i "$T/traj.tkb" --upright-tol 5deg
+one_line "--upright-tol without a flip" "only a bottle flip (--flipset)"
+run 3 -i "$T/ftraj.tkb" --flipset "$T/ts.tkb"
+one_line "--flipset of a THROWSET" "need a FLIPSET file"
+"$BIN/flip-solve" --q 0,-1.5628,0,-2.4718,0,3.3825,0.785398 --no-cartesian-limit --flipset "$T/f2.tkb" -q >/dev/null 2>&1 ||
+  fail "flip-solve 2"
+run 3 -i "$T/ftraj.tkb" --flipset "$T/f2.tkb"
+one_line "another FLIPSET" "it was not planned from this FLIPSET"
+run 3 -i "$T/ftraj.tkb" --flipset "$T/missing.tkb"
+one_line "missing FLIPSET" "missing.tkb"
 
 [ "$fails" -eq 0 ] && echo "cli_throw_sim: all checks passed"
 exit $((fails > 0))

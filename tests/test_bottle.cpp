@@ -340,11 +340,14 @@ TEST(BottleImpact, StaticTippingAngleIsTheGeometricOne) {
 
 TEST(BottleImpact, ConservesAngularMomentumAboutTheCornerAndLosesEnergy) {
   std::mt19937 rng(9);
+  int single = 0;
   BottleParams p;
   p.gravity = 0;  // kinetic energy only
   for (int i = 0; i < 200; ++i) {
     BottleState s = random_state(rng);
     const BottleLanding l = bottle_landing(p, s);
+    if (l.impacts != 1) continue;  // a flat base landing: FlatBaseLanding below
+    ++single;
     const Eigen::Vector2d P = bottle_corners(p, s)[l.corner];
     double before = 0, after = 0, ke_after = 0;
     for (int node = 1; node <= 2; ++node) {
@@ -359,6 +362,41 @@ TEST(BottleImpact, ConservesAngularMomentumAboutTheCornerAndLosesEnergy) {
     EXPECT_NEAR(ke_after, l.kinetic_after, 1e-12 * (1 + ke_after));
     EXPECT_LE(ke_after, bottle_energy(p, s) * (1 + 1e-12));
   }
+  EXPECT_GT(single, 100);
+}
+
+// A base landing flat on both corners: a straight drop stands, and so does a slow forward one;
+// coming in fast with the bottle's forward spin it pivots on its leading edge (the one ahead of the motion) and, fast enough,
+// tips over it; the impulses then never pull on the floor, and no energy is made.
+TEST(BottleImpact, FlatBaseLanding) {
+  BottleParams p;
+  BottleState s;
+  s.theta = -M_PI / 2 + 1e-6;  // upright to a micro-radian: both corners within 0.1 mm
+  s.vy = -4;
+  BottleLanding l = bottle_landing(p, s);
+  EXPECT_EQ(l.impacts, 2);
+  EXPECT_EQ(l.omega_after, 0);
+  EXPECT_EQ(l.outcome, BottleOutcome::upright);
+  s.vx = 1;
+  s.omega = -6;  // clockwise: the top ahead, as a forward flip lands
+  l = bottle_landing(p, s);
+  EXPECT_EQ(l.omega_after, 0);  // slow: both corners stay loaded, it stands
+  EXPECT_EQ(l.outcome, BottleOutcome::upright);
+  for (double vx : {3.0, 5.0}) {
+    s.vx = vx;
+    l = bottle_landing(p, s);
+    const auto c = bottle_corners(p, s);
+    const int front = c[2].x() > c[3].x() ? 2 : 3;
+    EXPECT_EQ(l.impacts, 2);
+    EXPECT_EQ(l.corner, front) << vx;
+    EXPECT_LT(l.omega_after, 0) << vx;  // turning forward over the leading edge
+    EXPECT_LE(l.kinetic_after, bottle_energy(p, s) - p.mass() * p.gravity * bottle_com(p, s).y() + 1e-12);
+    // the answer of an independent estimate: angular momentum about the leading edge, conserved
+    const Eigen::Vector2d r = bottle_com(p, s) - c[front];
+    const double h = p.inertia_com() * s.omega + p.mass() * cross(r, bottle_com_velocity(p, s));
+    EXPECT_NEAR(l.omega_after, h / (p.inertia_com() + p.mass() * r.squaredNorm()), 1e-12);
+  }
+  EXPECT_EQ(bottle_landing(p, s).outcome, BottleOutcome::toppled);  // 5 m/s: over the edge
 }
 
 TEST(BottleImpact, UpsideDownLandsOnItsTopAndTopples) {

@@ -12,7 +12,11 @@
 
 #include "throwkit/core/error.hpp"
 #include "throwkit/core/value_error.hpp"
+#include "throwkit/flip/bottle.hpp"
+#include "throwkit/flip/flip_solve.hpp"
+#include "throwkit/flip/flipset.hpp"
 #include "throwkit/robot/kinematics.hpp"
+#include "throwkit/sim/flip_targets.hpp"
 #include "throwkit/sim/scene.hpp"
 #include "throwkit/sim/sim_batch.hpp"
 #include "throwkit/sim/sim_model.hpp"
@@ -258,4 +262,102 @@ TEST(Sim, TrajectoriesForAnotherRobotOrOutsideTheLimitsAreRefused) {
   tj::TrajectoryFile fast = f;
   fast.records[0].tr.joints[0] = {tj::Piece{0, 0.5, 0, 3.0, 0, 0}};
   EXPECT_NE(status_of(fast).second.find("beyond its velocity limit"), std::string::npos) << status_of(fast).second;
+}
+
+namespace {
+
+// A flip from flip-solve (joint limits only, as the report simulated its flips) planned from the
+// ready pose and simulated with the bottle; also the planar impact model's verdict on the planned
+// touchdown (bottle_simulate + bottle_landing), an independent estimate.
+struct SimulatedFlip {
+  ThrowOutcome o;
+  BottleOutcome model;
+};
+
+SimulatedFlip simulate_flip(const Eigen::VectorXd& q) {
+  FlipOptions fo;
+  fo.cart_speed_limit = fo.cart_rot_limit = false;
+  FlipSolver solver(arm().robot, fo);
+  const FlipSolution f = solver.solve(q);
+  EXPECT_TRUE(f.feasible) << f.reason;
+  tj::PlanOptions po;
+  po.time_grid = 1e-3;
+  po.cartesian = false;
+  const tj::Planner planner(RevoluteChain::from_kdl(arm().robot.chain()), tj::ArmLimits::from(arm().robot, arm().profile), po);
+  const tj::ThrowTrajectory tr = planner.plan(ready(), f.q, f.dq);
+  FlipsetFile flips;
+  flips.bottle = fo.bottle;
+  flips.bottle_axis = fo.bottle_axis;
+  flips.land_z = fo.land_z;
+  flips.land_pitch = fo.land_pitch;
+  flips.grip_height = fo.grip_height();
+  flips.q = {f.q};
+  flips.land_x = {f.land_x};
+  const Eigen::Vector3d target = flip_landing_point(arm().robot, flips, 0);
+  SceneSpec spec;
+  spec.object = bottle_object(flips, 10 * M_PI / 180);
+  spec.ground_z = fo.land_z;
+  const SimModel model(arm().robot, spec, target);
+  ThrowSimulator sim(model, arm().robot);
+  SimulatedFlip out;
+  out.o = sim.run(tr, f.q, f.dq, target, {});
+  BottleSimOptions bo;
+  bo.floor = fo.land_z;
+  bo.dt = 1e-4;
+  const BottleSimResult landed = bottle_simulate(fo.bottle, release_state(f), BottleForce{}, bo);
+  out.model = bottle_landing(fo.bottle, landed.final.state).outcome;
+  return out;
+}
+
+}  // namespace
+
+// Two neighbouring flips of the report's grid: both land on their base within a few mm of the
+// plan; the first stands, the second comes in faster (4.3 m/s along the ground at the top) and
+// tips over its leading edge, as the planar impact model says too.
+TEST(Sim, BottleFlipFromFlipSolveLandsUpright) {
+  Eigen::VectorXd q(7);
+  q << 0, -1.5628, 0, -2.2718, 0, 2.8825, M_PI / 4;
+  const SimulatedFlip a = simulate_flip(q);
+  EXPECT_TRUE(a.o.upright) << "tilt " << a.o.tilt << " rest " << a.o.rest.transpose();
+  EXPECT_LT(a.o.tilt, 0.01);
+  EXPECT_TRUE(a.o.settled);
+  EXPECT_TRUE(a.o.crossed);
+  EXPECT_LT(a.o.land_error, 0.01);
+  EXPECT_NEAR(a.o.t_release, a.o.t_open, 2e-3);  // the fingers let it go at once
+  EXPECT_FALSE(a.o.in_box);
+  EXPECT_EQ(a.model, BottleOutcome::upright);
+
+  q << 0, -1.5628, 0, -2.4718, 0, 3.3825, M_PI / 4;
+  const SimulatedFlip b = simulate_flip(q);
+  EXPECT_LT(b.o.land_error, 0.01);
+  EXPECT_FALSE(b.o.upright);
+  EXPECT_GT(b.o.tilt, 1.0);  // on its side
+  EXPECT_EQ(b.model, BottleOutcome::toppled);
+}
+
+TEST(Sim, BadBottlesAreRefused) {
+  SceneSpec s;
+  s.object.kind = ObjectKind::bottle;
+  s.ground_z = 0;
+  check_scene(s);
+  const auto field = [](SceneSpec v) -> std::string {
+    try {
+      check_scene(v);
+    } catch (const ValueError& e) {
+      return e.field();
+    }
+    return "";
+  };
+  SceneSpec wide = s;
+  wide.object.bottle.radius = 0.045;  // wider than the open gripper (0.04 per finger)
+  EXPECT_EQ(field(wide), "object_radius");
+  SceneSpec along = s;
+  along.object.bottle_axis = Eigen::Vector3d::UnitY();  // through a finger
+  EXPECT_EQ(field(along), "bottle_axis");
+  SceneSpec light = s;
+  light.object.bottle.m1 = 0;
+  EXPECT_EQ(field(light), "bottle");
+  SceneSpec tol = s;
+  tol.object.upright_tol = M_PI / 2;
+  EXPECT_EQ(field(tol), "upright_tol");
 }

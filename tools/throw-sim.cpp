@@ -1,5 +1,6 @@
 // throw-sim: every planned throw of a TRAJECTORY file executed in MuJoCo (arm, gripper, ball,
-// box, ground); where the ball is released, lands and comes to rest (docs/sim.md).
+// box, ground; or a bottle flip onto the ground); where the object is released, lands and comes
+// to rest, and whether it ends in the box / standing (docs/sim.md).
 #include <getopt.h>
 
 #include <cmath>
@@ -9,12 +10,15 @@
 
 #include "cli/cli.hpp"
 #include "throwkit/core/error.hpp"
+#include "throwkit/core/format.hpp"
 #include "throwkit/core/progress.hpp"
 #include "throwkit/io/atomic_file.hpp"
 #include "throwkit/io/row_writer.hpp"
 #include "throwkit/io/sha256.hpp"
 #include "throwkit/robot/robot.hpp"
 #include "throwkit/robot/robot_provenance.hpp"
+#include "throwkit/flip/flipset.hpp"
+#include "throwkit/sim/flip_targets.hpp"
 #include "throwkit/sim/scene.hpp"
 #include "throwkit/sim/sim_batch.hpp"
 #include "throwkit/sim/sim_model.hpp"
@@ -40,9 +44,15 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "the arm plays the trajectory back, the ball starts held between the fingers, the fingers open\n"
       "at the gripper command, and the ball flies into an open box centred on the throw's target.\n"
       "One row per throw and trial: measured release vs planned, crossing of the target height,\n"
-      "resting place, in_box.\n"
+      "resting place, in_box. With --flipset the trajectories are flip-solve's bottle flips: the\n"
+      "bottle is flipped onto the ground at the FLIPSET's land_z, and each row says whether it\n"
+      "ends upright.\n"
       "\n"
       "  -i, --input FILE         TRAJECTORY .tkb (targets from its THROWSET rows)\n"
+      "      --flipset FILE       the FLIPSET the trajectories were planned from (throw-traj -i\n"
+      "                           FILE): simulate its bottle, landing on the ground at its land_z\n"
+      "      --upright-tol A      a bottle resting within A of the vertical is upright (rad, or\n"
+      "                           with 'deg') [10deg]\n"
       "      --throw K            only the K-th throw of the file (0-based) [every throw]\n"
       "      --throws A:B         only throws A to B-1 of the file (a shard; rows as in the whole\n"
       "                           run, scripts/sim-shard.sh) [every throw]\n"
@@ -104,7 +114,7 @@ Eigen::Vector3d vec3(const std::string& flag, const std::string& text) {
 
 int body(int argc, char** argv) {
   enum {
-    kThrow = 1000, kThrows, kTarget, kBox, kBoxWall, kBoxFloor, kGround, kRadius, kMass, kFriction, kSolref, kSolimp, kCondim, kStep,
+    kThrow = 1000, kThrows, kFlipset, kUpright, kTarget, kBox, kBoxWall, kBoxFloor, kGround, kRadius, kMass, kFriction, kSolref, kSolimp, kCondim, kStep,
     kFingerSpeed, kGripperDelay, kReleaseDelay, kSpeedScale, kTrials, kJitter, kNoise, kSeed, kTrace, kFormat, kMaxMem
   };
   cli::RobotOptions robot_opts;
@@ -116,6 +126,7 @@ int body(int argc, char** argv) {
       "throw-sim",
       {{"input", required_argument, 'i'},          {"throw", required_argument, kThrow},
        {"throws", required_argument, kThrows},
+       {"flipset", required_argument, kFlipset},   {"upright-tol", required_argument, kUpright},
        {"target", required_argument, kTarget},     {"box-size", required_argument, kBox},
        {"box-wall", required_argument, kBoxWall},   {"box-floor", required_argument, kBoxFloor},
        {"ground-z", required_argument, kGround},   {"radius", required_argument, kRadius},
@@ -130,7 +141,9 @@ int body(int argc, char** argv) {
        {"max-memory", required_argument, kMaxMem}},
       {&robot_opts, &threads_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); }, "i:");
 
-  std::string input, trace;
+  std::string input, trace, flipset;
+  std::vector<std::string> ball_flags;  // given options that only a ball's scene has
+  bool have_upright = false;
   long only = -1, range_a = -1, range_b = -1;
   bool have_target = false, have_ground = false;
   uint64_t max_memory = 4ULL << 30;
@@ -139,10 +152,22 @@ int body(int argc, char** argv) {
   sim::BatchOptions bo;
   throwkit::RowFormat format = throwkit::RowFormat::csv;
   int c;
+  // options of a ball's scene only (a flip has no box and brings its bottle)
+  const std::pair<int, const char*> ball_only[] = {{kTarget, "--target"},   {kBox, "--box-size"},
+                                                   {kBoxWall, "--box-wall"}, {kBoxFloor, "--box-floor"},
+                                                   {kGround, "--ground-z"},  {kRadius, "--radius"},
+                                                   {kMass, "--mass"}};
   while ((c = args.next(argc, argv)) != -1) {
     const std::string& arg = args.arg();
+    for (const auto& [code, flag] : ball_only)
+      if (c == code) ball_flags.emplace_back(flag);
     switch (c) {
       case 'i': input = arg; break;
+      case kFlipset: flipset = arg; break;
+      case kUpright:
+        spec.object.upright_tol = cli::parse_angle("--upright-tol", arg);
+        have_upright = true;
+        break;
       case kThrow: only = cli::parse_int("--throw", arg, 0, 1L << 40); break;
       case kThrows: {
         const auto colon = arg.find(':');
@@ -190,6 +215,10 @@ int body(int argc, char** argv) {
   if (args.done()) return 0;
   cli::no_more_arguments(argc, argv);
   if (input.empty()) throw usage_error("give the trajectory file with -i FILE (see --help)");
+  if (!flipset.empty() && !ball_flags.empty())
+    throw usage_error(ball_flags.front() + ": a bottle flip (--flipset) has no box; it lands on the ground at the "
+                      "FLIPSET's land_z, and the bottle's size and mass are the FLIPSET's");
+  if (flipset.empty() && have_upright) throw usage_error("--upright-tol: only a bottle flip (--flipset) stands upright");
   const std::string& output = std_opts.output;
   throwkit::require_writable_folder(output);
   if (!trace.empty()) throwkit::require_writable_folder(trace);
@@ -200,8 +229,10 @@ int body(int argc, char** argv) {
 
   const throwkit::RobotSetup setup = robot_opts.load();
   const throwkit::RobotModel& robot = setup.robot;
-  cli::check_outputs({{"-o", output}, {"--trace", trace}},
-                     {{"-i", input}, {"--robot", robot.urdf_path()}, {"--limits", setup.limits_path}});
+  cli::check_outputs({{"-o", output}, {"--trace", trace}}, {{"-i", input},
+                                                            {"--flipset", flipset},
+                                                            {"--robot", robot.urdf_path()},
+                                                            {"--limits", setup.limits_path}});
   tj::TrajectoryFile file = tj::read_trajectory_file(input);
   // The default ground is below the lowest box of the whole file, so that a throw simulated alone
   // (--throw, --throws) meets the same ground as in the whole run and gets the same row.
@@ -232,22 +263,34 @@ int body(int argc, char** argv) {
   };
   sim::check_trajectory_for_robot(file, robot, input, 1e-3);
 
+  const bool flips = !flipset.empty();
   std::vector<Eigen::Vector3d> targets;
-  for (std::size_t k = 0; k < file.records.size(); ++k) {
+  if (flips) {
+    const throwkit::FlipsetFile f = throwkit::read_flipset(flipset, robot.dof());
+    spec.object = sim::bottle_object(f, spec.object.upright_tol);
+    spec.gravity = f.bottle.gravity;
+    if (!(f.land_z <= 0))
+      throw throwkit::file_error(flipset, "lands at land_z = " + throwkit::format_double(f.land_z) +
+                                              " m, above the robot base; throw-sim's landing surface is the ground "
+                                              "plane, which must not be above the base (z = 0)");
+    spec.ground_z = f.land_z;
+    targets = sim::flip_targets(file, f, robot, flipset);
+  }
+  for (std::size_t k = 0; k < file.records.size() && !flips; ++k) {
     const Eigen::Vector3d t = have_target ? target_override : file.records[k].target;
     if (!t.allFinite())
       throw throwkit::file_error(input, "throw " + std::to_string(k) +
                                             " has no target (planned from --q/--dq); give --target X,Y,Z");
     targets.push_back(t);
   }
-  if (!have_ground) spec.ground_z = sim::default_ground_z(lowest, spec.box);
+  if (!have_ground && !flips) spec.ground_z = sim::default_ground_z(lowest, spec.box);
   sim::check_scene(spec);
   // A box the user placed (--target) that cannot stand is their mistake (exit 2). In a batch, a
   // throw whose own box cannot stand is skipped with its reason, and the batch goes on.
   long skipped = 0;
   std::string first_reason;
   std::vector<std::string> skip_lines;  // printed once the batch is known to go on (else one error line)
-  for (std::size_t k = 0; k < targets.size(); ++k) {
+  for (std::size_t k = 0; k < targets.size() && !flips; ++k) {
     if (have_target) {
       sim::check_box_placement(targets[k], spec.box, spec.ground_z);
       continue;
@@ -314,16 +357,21 @@ int body(int argc, char** argv) {
     });
 
   const sim::BatchSummary s = sim::summarize(results, file.records.size(), bo.first_index);
+  const char* success = flips ? "upright" : "in the box";
+  const long successes = flips ? s.upright : s.in_box;
   if (!std_opts.quiet) {
     if (bo.trials > 1)
       for (std::size_t k = 0; k < s.rate.size(); ++k)
-        if (!std::isnan(s.rate[k])) std::fprintf(stderr, "throw-sim: throw %zu (row %ld): %.1f %% of %d trials in the box\n", k + bo.first_index,
-                     file.records[k].row, 100 * s.rate[k], bo.trials);
+        if (!std::isnan(s.rate[k]))
+          std::fprintf(stderr, "throw-sim: throw %zu (row %ld): %.1f %% of %d trials %s\n", k + bo.first_index,
+                       file.records[k].row, 100 * s.rate[k], bo.trials, success);
     std::fprintf(stderr,
-                 "throw-sim: %ld of %ld trials in the box (%.1f %%); landing error at the target height: median "
-                 "%.4f m, 95 %% %.4f m, max %.4f m (%ld crossed it)%s\n",
-                 s.in_box, s.trials, s.trials ? 100.0 * static_cast<double>(s.in_box) / static_cast<double>(s.trials) : 0.0,
-                 s.median_error, s.p95_error, s.max_error, s.crossed,
+                 "throw-sim: %ld of %ld trials %s (%.1f %%); landing error %s: median "
+                 "%.4f m, 95 %% %.4f m, max %.4f m (%ld %s)%s\n",
+                 successes, s.trials, success,
+                 s.trials ? 100.0 * static_cast<double>(successes) / static_cast<double>(s.trials) : 0.0,
+                 flips ? "of the base centre at touchdown" : "at the target height", s.median_error, s.p95_error,
+                 s.max_error, s.crossed, flips ? "touched down" : "crossed it",
                  skipped ? (", " + std::to_string(skipped) + " throws skipped (box refused)").c_str() : "");
     if (s.breached)
       std::fprintf(stderr,
@@ -331,12 +379,12 @@ int body(int argc, char** argv) {
                    "contact; column breach): raise --box-floor / --box-wall\n",
                    s.breached);
   }
-  if (s.in_box > 0) return 0;
+  if (successes > 0) return 0;
   if (none_left)
     std::fprintf(stderr, "throw-sim: nothing simulated: every throw's box was refused (%ld), the first: %s\n", skipped,
                  first_reason.c_str());
   else if (std_opts.quiet)
-    std::fprintf(stderr, "throw-sim: none of %ld trials ended in the box\n", s.trials);
+    std::fprintf(stderr, "throw-sim: none of %ld trials ended %s\n", s.trials, success);
   return static_cast<int>(throwkit::Exit::no_solution);
 }
 
@@ -347,7 +395,7 @@ const throwkit::cli::FieldFlags kFlags = {
     {"solimp", "--solimp"},           {"condim", "--condim"},             {"finger_speed", "--finger-speed"},
     {"ground_z", "--ground-z"},       {"trials", "--trials"},             {"release_jitter", "--release-jitter"},
     {"speed_noise", "--speed-noise"}, {"release_delay", "--release-delay"}, {"gripper_delay", "--gripper-delay"},
-    {"speed_scale", "--speed-scale"}};
+    {"speed_scale", "--speed-scale"}, {"upright_tol", "--upright-tol"}};
 
 }  // namespace
 

@@ -1,5 +1,6 @@
-// Bottle touchdown: inelastic impact about the lowest outline corner, then the energy check of
-// whether the rotation about that corner carries the centre of mass over it.
+// Bottle touchdown: inelastic impact about the lowest outline corner; a base that comes down flat
+// on both corners (at once, or after rotating onto the second) sticks or pivots on one of them;
+// then the energy check of whether the rotation about the pivot carries the centre of mass over it.
 #include <algorithm>
 #include <cmath>
 
@@ -10,6 +11,41 @@ namespace throwkit {
 namespace {
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Base corners closer in height than this touch down together [m] (a tilt of 0.0015 rad for the
+// default bottle): contact is not instantaneous at a finer scale.
+constexpr double kFlatHeight = 1e-4;
+
+// The pivot after an impact and the motion about it.
+struct Pivot {
+  int corner = 0;
+  Eigen::Vector2d r;  // pivot to COM [m]
+  double omega = 0;   // rate about the pivot [rad/s]
+};
+
+// Inelastic impact at corner c alone: angular momentum about it is conserved.
+Pivot single_impact(const BottleParams& p, const Eigen::Vector2d& c, int corner, const Eigen::Vector2d& com,
+                    const Eigen::Vector2d& v_com, double omega) {
+  const double m = p.mass(), I = p.inertia_com();
+  const Eigen::Vector2d r = com - c;
+  return {corner, r, (I * omega + m * cross(r, v_com)) / (I + m * r.squaredNorm())};
+}
+
+// Both base corners a, b on the floor at once (no slip, no bounce): if the normal impulses that
+// stop the bottle on both are compressive it stays, else the corner that would have to be pulled
+// lifts and the impact is at the other alone.
+Pivot flat_impact(const BottleParams& p, const Eigen::Vector2d& a, int ia, const Eigen::Vector2d& b, int ib,
+                  const Eigen::Vector2d& com, const Eigen::Vector2d& v_com, double omega) {
+  const double m = p.mass(), I = p.inertia_com();
+  // N_a + N_b = -m v_y and, for the angular momentum about the COM to vanish,
+  // (a_x - c_x) N_a + (b_x - c_x) N_b = -I omega + (y_base - c_y) J_x with J_x = -m v_x.
+  const double y_base = 0.5 * (a.y() + b.y());
+  const double total = -m * v_com.y(), moment = -I * omega + (y_base - com.y()) * (-m * v_com.x());
+  const double n_b = (moment - (a.x() - com.x()) * total) / (b.x() - a.x());
+  const double n_a = total - n_b;
+  if (n_a >= 0 && n_b >= 0) return {n_a >= n_b ? ia : ib, com - (n_a >= n_b ? a : b), 0.0};
+  return n_a < 0 ? single_impact(p, b, ib, com, v_com, omega) : single_impact(p, a, ia, com, v_com, omega);
+}
 
 }  // namespace
 
@@ -23,20 +59,47 @@ BottleLanding bottle_landing(const BottleParams& p, const BottleState& s) {
   out.base_contact = k >= 2;
   out.tilt = bottle_tilt(s.theta);
 
-  const double m = p.mass();
-  const Eigen::Vector2d r = bottle_com(p, s) - corners[k];  // pivot P to COM [m]
+  const double m = p.mass(), I = p.inertia_com();
+  const Eigen::Vector2d com = bottle_com(p, s), v_com = bottle_com_velocity(p, s);
   // The impulse acts at P, so angular momentum about P is conserved through the impact;
   // afterwards the body rotates about the fixed P (no slip, no bounce).
-  const double h_p = p.inertia_com() * s.omega + m * cross(r, bottle_com_velocity(p, s));
-  const double i_p = p.inertia_com() + m * r.squaredNorm();
-  out.omega_after = h_p / i_p;
-  out.kinetic_after = 0.5 * i_p * out.omega_after * out.omega_after;
+  Pivot pv = single_impact(p, corners[k], k, com, v_com, s.omega);
+  if (out.base_contact) {
+    const int q = k == 2 ? 3 : 2;
+    const Eigen::Vector2d pq = corners[q] - corners[k];
+    if (pq.y() < kFlatHeight) {
+      out.impacts = 2;
+      pv = flat_impact(p, corners[k], k, corners[q], q, com, v_com, s.omega);
+    } else if (pv.omega * pq.x() < 0) {
+      // The rotation about P brings the other base corner Q down (its vertical speed is
+      // omega (Q - P)_x): the bottle turns onto its base, gravity changing its rate on the way,
+      // and the base lands flat with P at rest.
+      const double i_p = I + m * pv.r.squaredNorm(), h_flat = p.height - p.com_offset();
+      const double w2 = pv.omega * pv.omega + 2 * m * p.gravity * (pv.r.y() - h_flat) / i_p;
+      if (w2 > 0) {
+        // flat: P at the origin, Q along the floor, the COM above the base's middle
+        const double side = pq.x() > 0 ? 1 : -1, w = std::copysign(std::sqrt(w2), pv.omega);
+        const Eigen::Vector2d P0(0, 0), Q0(2 * p.radius * side, 0), c0(p.radius * side, h_flat);
+        const Eigen::Vector2d v0 = w * Eigen::Vector2d(-c0.y(), c0.x());
+        pv = flat_impact(p, P0, k, Q0, q, c0, v0, w);
+        out.impacts = 2;
+      }
+    }
+  }
+  k = pv.corner;
+  out.corner = k;
+  const Eigen::Vector2d r = pv.r;
+  const double omega = pv.omega;
+  const double i_p = I + m * r.squaredNorm();
+  out.omega_after = omega;
+  out.kinetic_after = 0.5 * i_p * omega * omega;
   out.barrier = m * p.gravity * (r.norm() - r.y());
   if (!out.base_contact) {
     out.outcome = BottleOutcome::toppled;  // landed on its top or side
     return out;
   }
-  const Eigen::Vector2d u = corners[k == 2 ? 3 : 2] - corners[k];  // along the base, P to Q
+  // along the base, P to Q, in the frame of r (the flat base's, after a second impact)
+  const Eigen::Vector2d u = corners[k == 2 ? 3 : 2] - corners[k];
   out.com_inside = r.x() * u.x() >= 0;
   // COM horizontal speed is −ω' r_y (r_y >= 0), so it moves toward the apex above P iff ω' r_x > 0.
   const bool toward_apex = out.omega_after * r.x() > 0;

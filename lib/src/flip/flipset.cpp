@@ -1,9 +1,16 @@
 #include "throwkit/flip/flipset.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "throwkit/core/error.hpp"
 #include "throwkit/core/format.hpp"
+#include "throwkit/core/parse_number.hpp"
 #include "throwkit/flip/flipset_schema.hpp"
 #include "throwkit/io/provenance.hpp"
 #include "throwkit/io/schema.hpp"
+#include "throwkit/io/tkb.hpp"
 #include "throwkit/robot/robot_provenance.hpp"
 
 namespace throwkit {
@@ -96,6 +103,86 @@ void write_flipset(const std::string& path, const RobotModel& robot, const FlipO
   // Release point and bottle pitch in the throwing plane, for bottle-sim --state.
   w.add_array<double>("release", release.data(), {rows, 3}, {"r", "z", "theta"});
   w.write(path);
+}
+
+namespace {
+
+// The inverse of axis_text: "x", "-y", ... or "X,Y,Z" (normalised).
+Eigen::Vector3d parse_axis(const std::string& path, const std::string& text) {
+  for (int i = 0; i < 3; ++i)
+    for (double sign : {1.0, -1.0})
+      if (text == std::string(sign < 0 ? "-" : "") + "xyz"[i]) return Eigen::Vector3d::Unit(i) * sign;
+  Eigen::Vector3d a;
+  std::stringstream in(text);
+  std::string part;
+  int n = 0;
+  while (std::getline(in, part, ',')) {
+    if (n == 3 || !parse_finite(part, a[n])) n = 4;
+    ++n;
+  }
+  if (n != 3 || !(a.norm() > 0)) throw file_error(path, "metadata 'bottle_axis' is not an axis: '" + text + "'");
+  return a.normalized();
+}
+
+// "m1=... m2=... length=... height=... radius=..." (write_flipset's text).
+BottleParams parse_bottle(const std::string& path, const std::string& text, double gravity) {
+  BottleParams b;
+  b.gravity = gravity;
+  const std::pair<const char*, double*> fields[] = {
+      {"m1", &b.m1}, {"m2", &b.m2}, {"length", &b.length}, {"height", &b.height}, {"radius", &b.radius}};
+  std::stringstream in(text);
+  std::string word;
+  int seen = 0;
+  while (in >> word) {
+    const std::size_t eq = word.find('=');
+    bool ok = false;
+    for (const auto& [name, value] : fields)
+      if (eq != std::string::npos && word.substr(0, eq) == name && parse_finite(word.substr(eq + 1), *value)) {
+        ok = true;
+        ++seen;
+      }
+    if (!ok) throw file_error(path, "metadata 'bottle' has a malformed entry '" + word + "'");
+  }
+  if (seen != 5) throw file_error(path, "metadata 'bottle' needs m1, m2, length, height and radius: '" + text + "'");
+  try {
+    b.validate();
+  } catch (const Error& e) {
+    throw file_error(path, std::string("metadata 'bottle': ") + e.what());
+  }
+  return b;
+}
+
+}  // namespace
+
+FlipsetFile read_flipset(const std::string& path, int dof) {
+  const tkb::File f = tkb::File::open(path);
+  if (f.kind() != tkb::kKindFlipset) throw file_error(path, "is a " + f.kind() + " file, need a FLIPSET file");
+  FlipsetFile out;
+  out.bottle = parse_bottle(path, f.meta_required("bottle"), f.meta_double("gravity"));
+  out.bottle_axis = parse_axis(path, f.meta_required("bottle_axis"));
+  out.land_z = f.meta_double("land_z");
+  out.land_pitch = f.meta_double("land_pitch");
+  out.grip_height = f.meta_double("grip_height");
+  out.robot_sha256 = f.meta("robot_sha256").value_or("");
+  const tkb::ArrayInfo& a = f.require("flips", tkb::DType::f64, 2);
+  const auto col = [&](const std::string& name) -> long {
+    const auto it = std::find(a.columns.begin(), a.columns.end(), name);
+    if (it == a.columns.end()) throw file_error(path, "array 'flips' has no column '" + name + "'");
+    return it - a.columns.begin();
+  };
+  std::vector<long> cq;
+  for (int i = 1; i <= dof; ++i) cq.push_back(col("q" + std::to_string(i)));
+  const long cx = col("land_x");
+  const auto M = f.matrix<double>("flips");
+  for (Eigen::Index r = 0; r < M.rows(); ++r) {
+    Eigen::VectorXd q(dof);
+    for (int i = 0; i < dof; ++i) q[i] = M(r, cq[static_cast<std::size_t>(i)]);
+    if (!q.allFinite() || !std::isfinite(M(r, cx)))
+      throw file_error(path, "row " + std::to_string(r) + " of 'flips' is not finite");
+    out.q.push_back(q);
+    out.land_x.push_back(M(r, cx));
+  }
+  return out;
 }
 
 }  // namespace throwkit

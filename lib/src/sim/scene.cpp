@@ -70,6 +70,23 @@ void finger(std::ostringstream& o, const char* side, double sign) {
   o << "</body>\n";
 }
 
+// The bottle in its body frame (origin at the top, node 1): a cylinder of the bottle's height and
+// radius along the axis (bottle-sim's outline, the neck as wide as the body), and the two-mass
+// model's mass, centre of mass and inertia about it. The point masses have no inertia about the
+// axis; MuJoCo needs one, and the water as a solid cylinder (m2 R^2 / 2) is used: a planar flip
+// does not turn about the axis.
+void bottle_body(std::ostringstream& o, const ObjectSpec& obj) {
+  const BottleParams& b = obj.bottle;
+  const Eigen::Vector3d a = obj.bottle_axis, com = b.com_offset() * a, base = b.height * a;
+  const double across = b.inertia_com(), along = 0.5 * b.m2 * b.radius * b.radius;
+  const Eigen::Matrix3d I = across * (Eigen::Matrix3d::Identity() - a * a.transpose()) + along * a * a.transpose();
+  o << "<inertial pos=\"" << vec3(com.x(), com.y(), com.z()) << "\" mass=\"" << num(b.mass()) << "\" fullinertia=\""
+    << num(I(0, 0)) << " " << num(I(1, 1)) << " " << num(I(2, 2)) << " " << num(I(0, 1)) << " " << num(I(0, 2)) << " "
+    << num(I(1, 2)) << "\"/>\n"
+    << "<geom name=\"object\" type=\"cylinder\" size=\"" << num(b.radius) << "\" fromto=\"0 0 0 "
+    << vec3(base.x(), base.y(), base.z()) << "\" " << kObjectBits << "/>\n";
+}
+
 void require(bool ok, const char* field, const std::string& message) {
   if (!ok) throw ValueError(field, message);
 }
@@ -78,18 +95,33 @@ void require(bool ok, const char* field, const std::string& message) {
 
 void check_scene(const SceneSpec& s) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  require(positive(s.object.radius), "object_radius", "object radius must be > 0 [m], got " + g6(s.object.radius));
-  require(positive(s.object.mass), "object_mass", "object mass must be > 0 [kg], got " + g6(s.object.mass));
-  require(s.object.radius < s.gripper.max_opening,
-          "object_radius", "object radius must be < the gripper's opening per finger " + g6(s.gripper.max_opening) +
-                               " m (the open hand must let it go), got " + g6(s.object.radius) + " m");
-  require(positive(s.box.size.x()) && positive(s.box.size.y()) && positive(s.box.size.z()), "box_size",
-          "box size must be three lengths > 0 [m], got " + g6(s.box.size.x()) + "," + g6(s.box.size.y()) + "," +
-              g6(s.box.size.z()));
-  require(positive(s.box.wall), "box_wall", "box wall thickness must be > 0 [m], got " + g6(s.box.wall));
-  require(positive(s.box.floor), "box_floor", "box floor thickness must be > 0 [m], got " + g6(s.box.floor));
-  require(positive(s.box.size.x() - 2 * s.object.radius) && positive(s.box.size.y() - 2 * s.object.radius), "box_size",
-          "box must be wider than the object (diameter " + g6(2 * s.object.radius) + " m)");
+  if (s.object.kind == ObjectKind::ball) {
+    require(positive(s.object.radius), "object_radius", "object radius must be > 0 [m], got " + g6(s.object.radius));
+    require(positive(s.object.mass), "object_mass", "object mass must be > 0 [kg], got " + g6(s.object.mass));
+    require(positive(s.box.size.x()) && positive(s.box.size.y()) && positive(s.box.size.z()), "box_size",
+            "box size must be three lengths > 0 [m], got " + g6(s.box.size.x()) + "," + g6(s.box.size.y()) + "," +
+                g6(s.box.size.z()));
+    require(positive(s.box.wall), "box_wall", "box wall thickness must be > 0 [m], got " + g6(s.box.wall));
+    require(positive(s.box.floor), "box_floor", "box floor thickness must be > 0 [m], got " + g6(s.box.floor));
+    require(positive(s.box.size.x() - 2 * s.object.radius) && positive(s.box.size.y() - 2 * s.object.radius),
+            "box_size", "box must be wider than the object (diameter " + g6(2 * s.object.radius) + " m)");
+  } else {
+    try {
+      s.object.bottle.validate();
+    } catch (const ValueError& e) {
+      throw ValueError("bottle", e.what());
+    }
+    const Eigen::Vector3d& a = s.object.bottle_axis;
+    require(a.allFinite() && std::abs(a.norm() - 1) < 1e-9, "bottle_axis", "bottle axis must be a unit vector");
+    // the fingers close across the bottle: an axis along them would put the bottle through a pad
+    require(std::abs(a.y()) < 1e-6, "bottle_axis",
+            "bottle axis must be across the fingers' axis (TCP y), got y component " + g6(a.y()));
+    require(std::isfinite(s.object.upright_tol) && s.object.upright_tol > 0 && s.object.upright_tol < M_PI / 2,
+            "upright_tol", "upright tolerance must be in (0, 90) degrees, got " + g6(s.object.upright_tol * 180 / M_PI));
+  }
+  require(s.object.hold_radius() < s.gripper.max_opening, "object_radius",
+          "object radius must be < the gripper's opening per finger " + g6(s.gripper.max_opening) +
+              " m (the open hand must let it go), got " + g6(s.object.hold_radius()) + " m");
   require(positive(s.timestep) && s.timestep <= 0.01, "timestep",
           "time step must be in (0, 0.01] [s], got " + g6(s.timestep));
   require(positive(s.gripper.finger_speed), "finger_speed",
@@ -141,14 +173,17 @@ std::string scene_mjcf(const RobotModel& robot, const SceneSpec& s, const Eigen:
     << "<worldbody>\n"
     << "<geom name=\"ground\" type=\"plane\" size=\"0 0 1\" pos=\"0 0 " << num(s.ground_z) << "\" " << kSceneryBits
     << "/>\n";
-  // the box: floor and four walls outside the inner size, the opening's centre at the target
+  // the box (a ball's scene): floor and four walls outside the inner size, the opening's centre
+  // at the target
   const double hx = s.box.size.x() / 2, hy = s.box.size.y() / 2, h = s.box.size.z(), w = s.box.wall;
   const double fl = s.box.floor;
-  box_geom(o, "box_floor", t.x(), t.y(), t.z() - h - fl / 2, hx + w, hy + w, fl / 2, kSceneryBits);
-  box_geom(o, "box_wall_xp", t.x() + hx + w / 2, t.y(), t.z() - h / 2, w / 2, hy + w, h / 2, kSceneryBits);
-  box_geom(o, "box_wall_xn", t.x() - hx - w / 2, t.y(), t.z() - h / 2, w / 2, hy + w, h / 2, kSceneryBits);
-  box_geom(o, "box_wall_yp", t.x(), t.y() + hy + w / 2, t.z() - h / 2, hx, w / 2, h / 2, kSceneryBits);
-  box_geom(o, "box_wall_yn", t.x(), t.y() - hy - w / 2, t.z() - h / 2, hx, w / 2, h / 2, kSceneryBits);
+  if (s.object.kind == ObjectKind::ball) {
+    box_geom(o, "box_floor", t.x(), t.y(), t.z() - h - fl / 2, hx + w, hy + w, fl / 2, kSceneryBits);
+    box_geom(o, "box_wall_xp", t.x() + hx + w / 2, t.y(), t.z() - h / 2, w / 2, hy + w, h / 2, kSceneryBits);
+    box_geom(o, "box_wall_xn", t.x() - hx - w / 2, t.y(), t.z() - h / 2, w / 2, hy + w, h / 2, kSceneryBits);
+    box_geom(o, "box_wall_yp", t.x(), t.y() + hy + w / 2, t.z() - h / 2, hx, w / 2, h / 2, kSceneryBits);
+    box_geom(o, "box_wall_yn", t.x(), t.y() - hy - w / 2, t.z() - h / 2, hx, w / 2, h / 2, kSceneryBits);
+  }
 
   // the arm: one body per KDL segment, placed by the segment's frame at q = 0, the hinge through
   // the joint's origin about its axis, both expressed in the body's own frame
@@ -184,10 +219,14 @@ std::string scene_mjcf(const RobotModel& robot, const SceneSpec& s, const Eigen:
     }
   }
   for (unsigned i = 0; i < n; ++i) o << "</body>\n";
-  o << "<body name=\"object\" pos=\"0 0 1\">\n<freejoint name=\"object_free\"/>\n"
-    << "<geom name=\"object\" type=\"sphere\" size=\"" << num(s.object.radius) << "\" mass=\"" << num(s.object.mass)
-    << "\" " << kObjectBits << "/>\n</body>\n"
-    << "</worldbody>\n</mujoco>\n";
+  o << "<body name=\"object\" pos=\"0 0 1\">\n<freejoint name=\"object_free\"/>\n";
+  if (s.object.kind == ObjectKind::ball) {
+    o << "<geom name=\"object\" type=\"sphere\" size=\"" << num(s.object.radius) << "\" mass=\"" << num(s.object.mass)
+      << "\" " << kObjectBits << "/>\n";
+  } else {
+    bottle_body(o, s.object);
+  }
+  o << "</body>\n</worldbody>\n</mujoco>\n";
   return o.str();
 }
 

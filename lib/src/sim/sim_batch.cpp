@@ -109,10 +109,9 @@ BatchSummary summarize(const std::vector<TrialResult>& results, std::size_t thro
     const std::size_t k = r.index - first_index;
     ++s.trials;
     ++per[k];
-    if (r.outcome.in_box) {
-      ++s.in_box;
-      ++in[k];
-    }
+    if (r.outcome.in_box) ++s.in_box;
+    if (r.outcome.upright) ++s.upright;
+    if (r.outcome.in_box || r.outcome.upright) ++in[k];
     if (r.outcome.breach) ++s.breached;
     if (r.outcome.crossed) {
       ++s.crossed;

@@ -86,7 +86,8 @@ SimModel::SimModel(const RobotModel& robot, const SceneSpec& spec, const Eigen::
   const double hx = spec.box.size.x() / 2, hy = spec.box.size.y() / 2, h = spec.box.size.z(), w = spec.box.wall;
   const Eigen::Vector3d offsets[5] = {{0, 0, -h - spec.box.floor / 2}, {hx + w / 2, 0, -h / 2}, {-hx - w / 2, 0, -h / 2},
                                       {0, hy + w / 2, -h / 2}, {0, -hy - w / 2, -h / 2}};
-  for (int k = 0; k < 5; ++k) {
+  box_count_ = spec.object.kind == ObjectKind::ball ? 5 : 0;
+  for (int k = 0; k < box_count_; ++k) {
     box_geoms_[k] = id_of(m_, mjOBJ_GEOM, kBoxGeoms[k]);
     geom_role_[static_cast<std::size_t>(box_geoms_[k])] = k == 0 ? GeomRole::box_floor : GeomRole::box_wall;
     box_offset_[k] = offsets[k];
@@ -96,7 +97,7 @@ SimModel::SimModel(const RobotModel& robot, const SceneSpec& spec, const Eigen::
 
 SimModel::SimModel(const SimModel& o)
     : arm_qpos_(o.arm_qpos_), arm_dof_(o.arm_dof_), object_qpos_(o.object_qpos_), object_dof_(o.object_dof_),
-      object_body_(o.object_body_), tcp_site_(o.tcp_site_), geom_role_(o.geom_role_), spec_(o.spec_),
+      object_body_(o.object_body_), tcp_site_(o.tcp_site_), geom_role_(o.geom_role_), box_count_(o.box_count_), spec_(o.spec_),
       target_(o.target_) {
   for (int k = 0; k < 2; ++k) {
     finger_qpos_[k] = o.finger_qpos_[k];
@@ -113,7 +114,7 @@ SimModel::SimModel(const SimModel& o)
 SimModel::~SimModel() { mj_deleteModel(m_); }
 
 void SimModel::move_box(const Eigen::Vector3d& target) {
-  for (int k = 0; k < 5; ++k) {
+  for (int k = 0; k < box_count_; ++k) {
     const Eigen::Vector3d p = target + box_offset_[k];
     for (int a = 0; a < 3; ++a) m_->geom_pos[3 * box_geoms_[k] + a] = p[a];
   }

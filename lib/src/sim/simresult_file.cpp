@@ -23,11 +23,12 @@ tkb::SchemaWriter make_simresult_writer(const std::vector<TrialResult>& results,
   if (rows.size() != results.size()) throw internal_error("simresult file: one THROWSET row per result needed");
   const std::vector<std::string> cols = result_columns();
   std::vector<double> data;
-  long in_box = 0;
+  long in_box = 0, upright = 0;
   for (std::size_t i = 0; i < results.size(); ++i) {
     const std::vector<double> v = result_numbers(results[i], rows[i]);
     data.insert(data.end(), v.begin(), v.end());
     in_box += results[i].outcome.in_box ? 1 : 0;
+    upright += results[i].outcome.upright ? 1 : 0;
   }
   tkb::SchemaWriter w(simresult_schema());
   tkb::add_provenance(w, m.provenance);
@@ -38,8 +39,15 @@ tkb::SchemaWriter make_simresult_writer(const std::vector<TrialResult>& results,
   w.set_meta("timestep", s.timestep);
   w.set_meta("box_size", list(s.box.size));
   w.set_meta("ground_z", s.ground_z);
-  w.set_meta("object_radius", s.object.radius);
-  w.set_meta("object_mass", s.object.mass);
+  const bool ball = s.object.kind == ObjectKind::ball;
+  const BottleParams& bp = s.object.bottle;
+  w.set_meta("object", ball ? std::string("ball")
+                            : "bottle m1=" + format_double(bp.m1) + " m2=" + format_double(bp.m2) + " length=" +
+                                  format_double(bp.length) + " height=" + format_double(bp.height) + " radius=" +
+                                  format_double(bp.radius));
+  w.set_meta("object_radius", s.object.hold_radius());
+  w.set_meta("object_mass", ball ? s.object.mass : bp.mass());
+  w.set_meta("upright_tol", s.object.upright_tol);
   w.set_meta("friction", list(s.contact.friction));
   w.set_meta("solref", list(s.contact.solref));
   w.set_meta("solimp", list(s.contact.solimp));
@@ -54,6 +62,7 @@ tkb::SchemaWriter make_simresult_writer(const std::vector<TrialResult>& results,
   w.set_meta("seed", static_cast<long>(b.seed));
   w.set_meta("count", static_cast<long>(results.size()));
   w.set_meta("in_box", in_box);
+  w.set_meta("upright", upright);
   w.add_array("results", data.data(), {static_cast<int64_t>(results.size()), static_cast<int64_t>(cols.size())}, cols);
   return w;
 }

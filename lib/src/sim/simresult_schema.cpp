@@ -9,9 +9,9 @@ namespace {
 tkb::Schema make() {
   using tkb::MetaType;
   const std::vector<tkb::ArraySpec> arrays = {
-      {"results", tkb::DType::f64, 2, "[N, 47]", {},
+      {"results", tkb::DType::f64, 2, "[N, 49]", {},
        "throw-sim's CSV columns (docs/sim.md), `first_hit` as a code (0 none, 1 box_floor, 2 box_wall, 3 "
-       "ground), `settled`, `in_box` and `breach` as 0/1",
+       "ground), `settled`, `in_box`, `breach` and `upright` as 0/1 (`upright` and `tilt_deg` NaN for a ball)",
        "", "one row per simulated trial, in (throw, trial) order"},
   };
   const std::vector<tkb::KeySpec> keys = {
@@ -20,8 +20,11 @@ tkb::Schema make() {
       {"timestep", MetaType::real, "s", "simulation step"},
       {"box_size", MetaType::list, "m", "inner x, y size and depth of the box"},
       {"ground_z", MetaType::real, "m", "ground plane height"},
-      {"object_radius", MetaType::real, "m", "ball radius"},
-      {"object_mass", MetaType::real, "kg", "ball mass"},
+      {"object", MetaType::text, "", "what was thrown: `ball`, or `bottle m1=... m2=... length=... height=... "
+                                      "radius=...` [kg, m] (flip-solve's, from its FLIPSET)"},
+      {"object_radius", MetaType::real, "m", "ball radius (a bottle: its radius)"},
+      {"object_mass", MetaType::real, "kg", "ball mass (a bottle: m1 + m2)"},
+      {"upright_tol", MetaType::real, "rad", "a bottle at rest within this of the downward vertical is upright"},
       {"friction", MetaType::list, "", "sliding, torsional, rolling friction of every geom"},
       {"solref", MetaType::list, "", "contact time constant [s] and damping ratio"},
       {"solimp", MetaType::list, "", "contact impedance d0, dwidth, width [m]"},
@@ -36,6 +39,7 @@ tkb::Schema make() {
       {"seed", MetaType::integer, "", "random seed of the trials"},
       {"count", MetaType::integer, "", "rows of `results`"},
       {"in_box", MetaType::integer, "", "rows with `in_box` = 1"},
+      {"upright", MetaType::integer, "", "rows with `upright` = 1"},
   };
   return tkb::schema_with_provenance(kKindSimresult, true, arrays, keys);
 }

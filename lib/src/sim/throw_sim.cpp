@@ -77,6 +77,7 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
   mj_resetData(m, d_);
 
   ThrowOutcome out;
+  Eigen::Matrix3d R_plan;
   const double rate = trial.speed_scale;  // playback rate
   out.t_command = tr.t_gripper / rate + trial.command_shift;
   out.t_open = out.t_command + std::max(trial.gripper_delay, 0.0);
@@ -87,13 +88,23 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
     kin_.jacobian(q_r, J);
     out.v_plan = J.topRows<3>() * dq_r;
     out.w_plan = J.bottomRows<3>() * dq_r;
-    const Eigen::Matrix3d R = kin_.pose(q_r).linear();
-    out.dir_plan_tcp = R.transpose() * out.v_plan.normalized();
-    out.finger_axis_z = R(2, 1);
+    R_plan = kin_.pose(q_r).linear();
+    out.dir_plan_tcp = R_plan.transpose() * out.v_plan.normalized();
+    out.finger_axis_z = R_plan(2, 1);
   }
   const Eigen::Vector3d g(0, 0, -spec.gravity);
   const double dt = m->opt.timestep;
-  const double r_hold = spec.object.radius;
+  const double r_hold = spec.object.hold_radius();
+  const bool bottle = spec.object.kind == ObjectKind::bottle;
+  // a bottle: its top (the body's origin) to its centre of mass and to its base centre, body frame
+  const Eigen::Vector3d to_com = spec.object.bottle.com_offset() * spec.object.bottle_axis;
+  const Eigen::Vector3d to_base = spec.object.bottle.height * spec.object.bottle_axis;
+  // the planned flight of what the trace follows: a bottle's centre of mass flies the parabola
+  Eigen::Vector3d plan_p = out.p_plan, plan_v = out.v_plan;
+  if (bottle) {
+    plan_p += R_plan * to_com;
+    plan_v += out.w_plan.cross(R_plan * to_com);
+  }
   const double speed = spec.gripper.finger_speed, r_open = spec.gripper.max_opening;
   const double hx = spec.box.size.x() / 2, hy = spec.box.size.y() / 2, floor_z = target.z() - spec.box.size.z();
   const double t_arm_end = tr.t_end / rate;
@@ -111,6 +122,14 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
   int slab_side[5] = {0, 0, 0, 0, 0};
   const auto object_pos = [&] { return Eigen::Vector3d(d_->qpos[qo], d_->qpos[qo + 1], d_->qpos[qo + 2]); };
   const auto object_vel = [&] { return Eigen::Vector3d(d_->qvel[vo], d_->qvel[vo + 1], d_->qvel[vo + 2]); };
+  const auto object_rot = [&] {
+    return Eigen::Quaterniond(d_->qpos[qo + 3], d_->qpos[qo + 4], d_->qpos[qo + 5], d_->qpos[qo + 6]).normalized();
+  };
+  // a point fixed in the object (body frame), its position and velocity
+  const auto point_pos = [&](const Eigen::Vector3d& b) -> Eigen::Vector3d { return object_pos() + object_rot() * b; };
+  const auto point_vel = [&](const Eigen::Vector3d& b) -> Eigen::Vector3d {
+    return object_vel() + object_spin_world(m, d_, qo, vo).cross(object_rot() * b);
+  };
   const auto mark_release = [&](double t) {
     out.t_release = t;
     out.p_release = object_pos();
@@ -147,12 +166,11 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
     if (trace) {
       TracePoint p;
       p.t = t;
-      p.pos = object_pos();
-      p.vel = object_vel();
+      p.pos = bottle ? point_pos(to_com) : object_pos();
+      p.vel = bottle ? point_vel(to_com) : object_vel();
       p.held = held;
       const double s = t - out.t_release_plan;
-      p.planned = s >= 0 ? Eigen::Vector3d(out.p_plan + out.v_plan * s + 0.5 * g * s * s)
-                         : Eigen::Vector3d::Constant(kNaN);
+      p.planned = s >= 0 ? Eigen::Vector3d(plan_p + plan_v * s + 0.5 * g * s * s) : Eigen::Vector3d::Constant(kNaN);
       out.trace.push_back(p);
     }
     prev_pos = object_pos();
@@ -161,7 +179,7 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
     if (!freed) continue;
 
     // contacts of this step (detected at t)
-    bool arm_contact = false;
+    bool arm_contact = false, ground_contact = false;
     for (int c = 0; c < d_->ncon; ++c) {
       const mjContact& con = d_->contact[c];
       const GeomRole r1 = model_.geom_role_[static_cast<std::size_t>(con.geom1)];
@@ -175,13 +193,21 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
                         : other == GeomRole::box_wall ? FirstHit::box_wall
                                                       : FirstHit::ground;
       }
-      if (other == GeomRole::ground && t_ground < 0) t_ground = tn;
+      if (other == GeomRole::ground) ground_contact = true;
     }
     if (arm_contact) mark_release(tn);
+    if (ground_contact && t_ground < 0) {
+      t_ground = tn;
+      if (bottle && tn > out.t_release) {  // where the bottle's base centre is when it touches down
+        out.crossed = true;
+        out.cross = point_pos(to_base).head<2>();
+        out.land_error = (out.cross - target.head<2>()).norm();
+      }
+    }
     const Eigen::Vector3d pos = object_pos();
     // Breach: the centre, inside a box slab, crosses the slab's middle (MuJoCo then pushes it out
     // of the far side). slab_side[b]: which half of slab b the centre entered (0 = outside it).
-    for (int b = 0; b < 5; ++b) {
+    for (int b = 0; b < model_.box_count_; ++b) {
       const int gid = model_.box_geoms_[b];
       const mjtNum* c = d_->geom_xpos + 3 * gid;
       const mjtNum* half = m->geom_size + 3 * gid;
@@ -200,19 +226,20 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
         out.breach = true;
       }
     }
-    if (!out.crossed && prev_pos.z() >= target.z() && pos.z() < target.z() && tn > out.t_release) {
+    if (!bottle && !out.crossed && prev_pos.z() >= target.z() && pos.z() < target.z() && tn > out.t_release) {
       const double a = (prev_pos.z() - target.z()) / (prev_pos.z() - pos.z());
       out.crossed = true;
       out.cross = (prev_pos + a * (pos - prev_pos)).head<2>();
       out.land_error = (out.cross - target.head<2>()).norm();
     }
     const Eigen::Vector3d vel = object_vel();
-    if (vel.norm() < stop_.settle_speed) {
+    // a bottle rests when its base stands still too (it could pivot about its top)
+    if (vel.norm() < stop_.settle_speed && (!bottle || point_vel(to_base).norm() < stop_.settle_speed)) {
       if (t_still < 0) t_still = tn;
     } else {
       t_still = -1;
     }
-    if (trapped(pos, vel)) {
+    if (!bottle && trapped(pos, vel)) {
       if (t_trapped < 0) t_trapped = tn;
     } else {
       t_trapped = -1;
@@ -220,7 +247,8 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
     const bool arm_done = tn >= t_arm_end;
     const bool rested = t_still >= 0 && tn - t_still >= stop_.settle_time;
     const bool caught = t_trapped >= 0 && tn - t_trapped >= stop_.trapped_time;
-    if ((arm_done && (rested || caught)) || (t_ground >= 0 && tn - t_ground >= stop_.after_ground) || tn >= t_limit) {
+    const bool grounded = !bottle && t_ground >= 0 && tn - t_ground >= stop_.after_ground;
+    if ((arm_done && (rested || caught)) || grounded || tn >= t_limit) {
       out.settled = rested;
       out.in_box = t_trapped >= 0 && out.t_release < tn;
       out.t_end = tn;
@@ -229,6 +257,12 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
   }
   out.steps = k + 1 - k0;
   out.rest = object_pos();
+  if (bottle) {
+    const Eigen::Vector3d axis = object_rot() * spec.object.bottle_axis;
+    out.tilt = std::acos(std::clamp(-axis.z(), -1.0, 1.0));
+    out.upright = out.settled && out.tilt <= spec.object.upright_tol;
+    out.rest = point_pos(to_base);
+  }
   return out;
 }
 

@@ -147,7 +147,10 @@ enum class BottleOutcome { upright, toppled };
 struct BottleLanding {
   BottleOutcome outcome = BottleOutcome::toppled;
   bool base_contact = false;   //!< the first contact corner is on the base
-  int corner = 0;              //!< index into bottle_corners
+  int corner = 0;              //!< the pivot after the impacts: index into bottle_corners
+  //! 1: the impact at the lowest corner decides; 2: the base came down flat on both corners (at
+  //! once, or turning onto the second), and `corner` is where it pivots or stands.
+  int impacts = 1;
   double tilt = 0;             //!< axis angle from the downward vertical [rad]
   double omega_after = 0;      //!< rate about the contact corner just after impact [rad/s]
   double kinetic_after = 0;    //!< ½ I_P ω'² after impact [J]
@@ -156,7 +159,10 @@ struct BottleLanding {
 };
 
 //! Impact model: perfectly inelastic impact about the lowest corner P (angular momentum about
-//! P conserved), then rotation about P. Toppled if P is a top corner, or the COM is outside P
+//! P conserved), then rotation about P. A base whose corners touch within 0.1 mm of each other, or
+//! that turns about P onto the other corner Q (gravity included), lands flat: it stays if the
+//! normal impulses that stop it on both corners are compressive, else it pivots on the corner
+//! that takes the load (docs/flip.md). Toppled if P is a top corner, or the COM is outside P
 //! and the rotation cannot bring it back over P, or it is inside and the rotation carries it over
 //! P (½ I_P ω'² > barrier, moving toward P). Otherwise the base lands flat and stays: upright.
 BottleLanding bottle_landing(const BottleParams& p, const BottleState& s);

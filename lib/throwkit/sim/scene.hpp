@@ -1,13 +1,16 @@
 // The physics scene of a simulated throw (docs/sim.md): the arm's kinematic tree from the same
 // KDL chain as every other tool, simple collision capsules for its links, a Franka-Hand-like
-// gripper at the chain's tip (hand housing, two prismatic fingers with pads), a free ball, an
-// open box whose opening is centred on the target, and the ground plane; written as MJCF text.
+// gripper at the chain's tip (hand housing, two prismatic fingers with pads), a free object (a
+// ball thrown into an open box whose opening is centred on the target, or a bottle flipped onto
+// the ground plane, its landing surface), and the ground plane; written as MJCF text.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include <Eigen/Core>
 
+#include "throwkit/flip/bottle.hpp"
 #include "throwkit/robot/robot.hpp"
 
 namespace throwkit::sim {
@@ -20,10 +23,21 @@ struct ContactParams {
   int condim = 3;                              //!< contact dimensionality: 1, 3, 4 or 6
 };
 
-//! The thrown ball.
+//! What is thrown: a ball into a box, or a bottle flipped onto the ground (flip-solve's flips).
+enum class ObjectKind { ball, bottle };
+
+//! The thrown object.
 struct ObjectSpec {
-  double radius = 0.03;  //!< [m]
-  double mass = 0.06;    //!< [kg]
+  ObjectKind kind = ObjectKind::ball;
+  double radius = 0.03;  //!< ball radius [m]
+  double mass = 0.06;    //!< ball mass [kg]
+  //! Bottle: the two-mass bottle of bottle-sim as a rigid cylinder of its height and radius, its
+  //! top (node 1) at the TCP, with the masses' total, centre of mass and inertia (docs/sim.md).
+  BottleParams bottle;
+  Eigen::Vector3d bottle_axis = Eigen::Vector3d::UnitZ();  //!< TCP-frame axis from the top to the base
+  double upright_tol = 10 * M_PI / 180;  //!< at rest within this of the downward vertical: upright [rad]
+  //! The pads' distance from the TCP while held: the ball's or the bottle's radius [m].
+  double hold_radius() const { return kind == ObjectKind::ball ? radius : bottle.radius; }
 };
 
 //! The open box: inner size, its opening's centre at the target, the floor `depth` below.
@@ -44,7 +58,8 @@ struct GripperSpec {
   double max_opening = 0.04;   //!< per finger [m] (the URDF's finger joint range)
 };
 
-//! Everything of the scene but the target (which moves the box per throw, sim_model.hpp).
+//! Everything of the scene but the target (which moves the box per throw, sim_model.hpp). A
+//! bottle's scene has no box: it lands on the ground plane, which is then its landing surface.
 struct SceneSpec {
   ObjectSpec object;
   BoxSpec box;
@@ -61,8 +76,9 @@ inline constexpr double kLinkRadius = 0.06;
 inline constexpr double kBaseRadius = 0.1;
 
 //! Checks every value of `spec` (ValueError naming the quantity: object_radius, object_mass,
-//! box_size, timestep, friction, solref, solimp, condim, finger_speed, ground_z, gravity); the
-//! ball must fit the fully open gripper (2 * radius < 2 * max_opening).
+//! box_size, timestep, friction, solref, solimp, condim, finger_speed, ground_z, gravity, bottle,
+//! bottle_axis, upright_tol); the object must fit the fully open gripper (hold radius <
+//! max_opening), a bottle's axis must be across the fingers' axis (TCP y).
 void check_scene(const SceneSpec& spec);
 
 //! The ground's default height: 0.1 m below the lowest box floor, never above the base (z = 0).
@@ -76,7 +92,9 @@ void check_box_placement(const Eigen::Vector3d& target, const BoxSpec& box, doub
 //! The MJCF text of the scene for `robot`'s chain with the box at `target`. Bodies: arm_link1..N
 //! (hinges arm_joint1..N), the last one carries the hand, fingers finger_left/finger_right (slides
 //! finger_joint_left/right, 0 = touching, positive = open), site "tcp" at the chain's tip; body
-//! "object" with a free joint; world geoms box_floor, box_wall_xp/xn/yp/yn, ground.
+//! "object" with a free joint (its frame the TCP's while held; a bottle's geom runs from its
+//! origin, the top, along the bottle axis); world geoms box_floor, box_wall_xp/xn/yp/yn (a ball's
+//! scene only), ground.
 std::string scene_mjcf(const RobotModel& robot, const SceneSpec& spec, const Eigen::Vector3d& target);
 
 }  // namespace throwkit::sim

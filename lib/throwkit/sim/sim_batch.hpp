@@ -62,9 +62,12 @@ double batch_memory(const std::vector<trajectory::TrajectoryRecord>& records, co
 //! Success statistics of a batch.
 struct BatchSummary {
   long trials = 0, in_box = 0, crossed = 0;
+  long upright = 0;   //!< trials whose bottle stands (ThrowOutcome::upright)
   long breached = 0;  //!< trials whose ball sank through a box slab (ThrowOutcome::breach)
-  double median_error = 0, p95_error = 0, max_error = 0;  //!< landing error at the target height [m]
-  std::vector<double> rate;  //!< per throw: share of its trials in the box (NaN: not simulated)
+  //! Landing error at the target height (a bottle: where it touches the ground) [m].
+  double median_error = 0, p95_error = 0, max_error = 0;
+  //! Per throw: share of its trials in the box, or for a bottle upright (NaN: not simulated).
+  std::vector<double> rate;
 };
 //! `rate[i]` is record i's (index first_index + i).
 BatchSummary summarize(const std::vector<TrialResult>& results, std::size_t throws, std::size_t first_index = 0);

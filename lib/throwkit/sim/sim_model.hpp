@@ -28,7 +28,8 @@ class SimModel {
   SimModel& operator=(const SimModel&) = delete;
   ~SimModel();
 
-  //! Moves the box so that its opening is centred on `target` (same size).
+  //! Moves the box so that its opening is centred on `target` (same size; a bottle's scene has no
+  //! box, and its target is only recorded).
   void move_box(const Eigen::Vector3d& target);
 
   const mjModel_* model() const { return m_; }
@@ -41,6 +42,7 @@ class SimModel {
   int object_qpos_ = 0, object_dof_ = 0, object_body_ = 0, tcp_site_ = 0;
   std::vector<GeomRole> geom_role_;  //!< per geom id
   int box_geoms_[5] = {0, 0, 0, 0, 0};  //!< floor, walls xp, xn, yp, yn
+  int box_count_ = 5;                   //!< box geoms in the scene: 5 (a ball's), 0 (a bottle's)
 
  private:
   mjModel_* m_ = nullptr;

@@ -1,9 +1,10 @@
 // One planned throw executed in MuJoCo (docs/sim.md): the arm plays the trajectory back
-// kinematically (joint positions and velocities set before every step), the ball is held rigidly
-// in the closed hand until the fingers start to open (the gripper command plus its delay), then
-// the fingers open at the gripper's speed and the ball leaves by contact; the run ends when the
-// ball rests (or hits the ground, or time runs out). Measures the release (last contact with the
-// hand), the crossing of the target height, where the ball comes to rest and whether in the box.
+// kinematically (joint positions and velocities set before every step), the object is held
+// rigidly in the closed hand until the fingers start to open (the gripper command plus its delay),
+// then the fingers open at the gripper's speed and the object leaves by contact; the run ends when
+// it rests (or a ball hits the ground, or time runs out). Measures the release (last contact with
+// the hand), the crossing of the target height (a bottle: where it first touches the ground),
+// where the object comes to rest, whether a ball is in the box and whether a bottle stands.
 #pragma once
 
 #include <memory>
@@ -36,18 +37,20 @@ struct StopRule {
   double settle_speed = 0.01; //!< the ball rests below this speed [m/s] ...
   double settle_time = 0.2;   //!< ... for this long [s]
   double trapped_time = 0.1;  //!< or stays trapped in the box (ThrowOutcome::in_box) this long [s]
-  double after_ground = 0.05; //!< a ground contact ends the run this much later [s]
+  double after_ground = 0.05; //!< a ground contact ends a ball's run this much later [s]
 };
 
 //! The first thing the ball touches after leaving the hand.
 enum class FirstHit { none = 0, box_floor = 1, box_wall = 2, ground = 3 };
 const char* first_hit_name(FirstHit h);
 
-//! One sample of the ball's path.
+//! One sample of the object's path: the ball's centre or the bottle's centre of mass.
 struct TracePoint {
   double t = 0;
   Eigen::Vector3d pos, vel;
-  Eigen::Vector3d planned;  //!< the planned point-mass flight at t (NaN before the planned release)
+  //! The planned flight at t (NaN before the planned release): the point mass from the planned tip
+  //! state, or the bottle's centre of mass from the planned tip twist (a parabola in both cases).
+  Eigen::Vector3d planned;
   bool held = false;
 };
 
@@ -66,7 +69,9 @@ struct ThrowOutcome {
   //! The world z component of the fingers' axis (TCP y) at the planned release: |1| = one finger
   //! right below the ball (gravity pulls the freed ball onto it), 0 = fingers side by side.
   double finger_axis_z = 0;
-  bool crossed = false;      //!< the ball came down through the target height
+  //! The ball came down through the target height; a bottle touched the ground (cross: its base
+  //! centre then).
+  bool crossed = false;
   Eigen::Vector2d cross = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());  //!< x, y there [m]
   double land_error = std::numeric_limits<double>::quiet_NaN();  //!< horizontal distance to the target there [m]
   FirstHit first_hit = FirstHit::none;
@@ -81,6 +86,10 @@ struct ThrowOutcome {
   //! contact let it sink deeper than the slab can hold, and MuJoCo pushes it out of the far side.
   //! Thicker slabs (BoxSpec) or a stiffer solref fix that; such a row is not physics.
   bool breach = false;
+  //! A bottle's axis at the end from the downward vertical [rad] (NaN for a ball), and whether it
+  //! rested within ObjectSpec::upright_tol of it: it stands on its base.
+  double tilt = std::numeric_limits<double>::quiet_NaN();
+  bool upright = false;
   double t_end = 0;          //!< simulated time at the end [s]
   long steps = 0;
   std::vector<TracePoint> trace;  //!< every step, when asked for
@@ -95,7 +104,8 @@ class ThrowSimulator {
   ThrowSimulator(const ThrowSimulator&) = delete;
   ThrowSimulator& operator=(const ThrowSimulator&) = delete;
 
-  //! Runs the trajectory `tr` whose planned release state is (q_r, dq_r) into the box at `target`.
+  //! Runs the trajectory `tr` whose planned release state is (q_r, dq_r) into the box at `target`
+  //! (a bottle: `target` is its planned landing point, the base centre on the ground).
   ThrowOutcome run(const trajectory::ThrowTrajectory& tr, const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r,
                    const Eigen::Vector3d& target, const TrialSettings& trial, bool trace = false);
 
