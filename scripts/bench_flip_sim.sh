@@ -35,7 +35,7 @@ for r in rows:
     p = subprocess.run([f"{bin_dir}/bottle-sim", "--state", state, "--floor", "0", "-q"],
                        capture_output=True, text=True, check=True)
     model = list(csv.DictReader(p.stdout.splitlines()))[0]["outcome"]
-    clean = float(r["release_lag"]) < 5e-4 and r["first_hit"] == "ground"
+    clean = r["hit_arm"] == "0" and r["first_hit"] == "ground"
     mj = "upright" if r["upright"] == "1" else "toppled"
     table[(clean, mj, model)] = table.get((clean, mj, model), 0) + 1
     if r["land_error"] not in ("", "nan"):
@@ -43,7 +43,7 @@ for r in rows:
 errors.sort()
 q = lambda p: errors[min(len(errors) - 1, int(p * (len(errors) - 1) + 0.5))]
 print(f"landing error of the base centre: median {q(0.5):.4f} m, p95 {q(0.95):.4f} m, max {errors[-1]:.4f} m ({len(errors)} touched down)")
-print("release clean (left the hand within 0.5 ms, then touched the ground) | MuJoCo | impact model | flips")
+print("release clean (touched the ground, no arm contact after the release) | MuJoCo | impact model | flips")
 for key in sorted(table):
     print(f"{key[0]} | {key[1]} | {key[2]} | {table[key]}")
 PYEOF

@@ -50,7 +50,7 @@ echo "$Q $DQ $target" | "$BIN/make_throwset" "$T/ts.tkb" || fail "make_throwset"
 
 # Into its box.
 run 0 -i "$T/traj.tkb" -o "$T/s.csv" --trace "$T/trace.csv"
-want="throw,row,trial,target_x,target_y,target_z,t_command,t_open,t_release_plan,t_release,release_lag,x,y,z,plan_x,plan_y,plan_z,vx,vy,vz,plan_vx,plan_vy,plan_vz,plan_dir_tcp_x,plan_dir_tcp_y,plan_dir_tcp_z,finger_axis_z,speed_ratio,angle_err_deg,wx,wy,wz,plan_wx,plan_wy,plan_wz,cross_x,cross_y,land_error,first_hit,rest_x,rest_y,rest_z,settled,in_box,breach,tilt_deg,upright,t_end,steps"
+want="throw,row,trial,target_x,target_y,target_z,t_command,t_open,t_release_plan,t_release,release_lag,x,y,z,plan_x,plan_y,plan_z,vx,vy,vz,plan_vx,plan_vy,plan_vz,plan_dir_tcp_x,plan_dir_tcp_y,plan_dir_tcp_z,finger_axis_z,speed_ratio,angle_err_deg,wx,wy,wz,plan_wx,plan_wy,plan_wz,cross_x,cross_y,land_error,first_hit,rest_x,rest_y,rest_z,settled,in_box,breach,hit_arm,tilt_deg,upright,t_end,steps"
 [ "$(head -1 "$T/s.csv")" = "$want" ] || fail "CSV header: $(head -1 "$T/s.csv")"
 [ "$(col "$T/s.csv" in_box)" = 1 ] || fail "planned throw not in its box: $(cat "$T/s.csv")"
 awk -v e="$(col "$T/s.csv" land_error)" 'BEGIN { exit !(e < 0.01) }' || fail "landing error $(col "$T/s.csv" land_error) m"

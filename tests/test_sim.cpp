@@ -333,6 +333,19 @@ TEST(Sim, BottleFlipFromFlipSolveLandsUpright) {
   EXPECT_FALSE(b.o.upright);
   EXPECT_GT(b.o.tilt, 1.0);  // on its side
   EXPECT_EQ(b.model, BottleOutcome::toppled);
+  EXPECT_FALSE(a.o.hit_arm);
+  EXPECT_FALSE(b.o.hit_arm);
+}
+
+// A flip planned to land 0.2 m behind the base axis (flip-solve ignores the robot): the bottle
+// comes down on the arm, which is not its release.
+TEST(Sim, BottleFlyingBackOntoTheRobotHitsTheArm) {
+  Eigen::VectorXd q(7);
+  q << 0, 1.0372, 0, -2.8718, 0, 1.1825, M_PI / 4;
+  const SimulatedFlip c = simulate_flip(q);
+  EXPECT_TRUE(c.o.hit_arm);
+  EXPECT_GT(c.o.t_hit_arm, c.o.t_release + kReleaseGap) << "release " << c.o.t_release << " open " << c.o.t_open;
+  EXPECT_FALSE(c.o.upright);
 }
 
 TEST(Sim, BadBottlesAreRefused) {

@@ -373,6 +373,9 @@ int body(int argc, char** argv) {
                  flips ? "of the base centre at touchdown" : "at the target height", s.median_error, s.p95_error,
                  s.max_error, s.crossed, flips ? "touched down" : "crossed it",
                  skipped ? (", " + std::to_string(skipped) + " throws skipped (box refused)").c_str() : "");
+    if (s.hit_arm)
+      std::fprintf(stderr, "throw-sim: in %ld trials the %s touched the arm again after the release (column hit_arm)\n",
+                   s.hit_arm, flips ? "bottle" : "ball");
     if (s.breached)
       std::fprintf(stderr,
                    "throw-sim: warning: in %ld trials the ball sank through the box floor or a wall (MuJoCo's soft "

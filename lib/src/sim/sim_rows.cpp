@@ -22,7 +22,7 @@ std::vector<std::string> result_columns() {
           "plan_x",     "plan_y",     "plan_z",     "vx",         "vy",         "vz",         "plan_vx",
           "plan_vy",    "plan_vz",    "plan_dir_tcp_x", "plan_dir_tcp_y", "plan_dir_tcp_z", "finger_axis_z", "speed_ratio", "angle_err_deg", "wx",     "wy",         "wz",
           "plan_wx",    "plan_wy",    "plan_wz",    "cross_x",    "cross_y",    "land_error", "first_hit",
-          "rest_x",     "rest_y",     "rest_z",     "settled",    "in_box",     "breach",     "tilt_deg",   "upright",    "t_end",      "steps"};
+          "rest_x",     "rest_y",     "rest_z",     "settled",    "in_box",     "breach",     "hit_arm",    "tilt_deg",   "upright",    "t_end",      "steps"};
 }
 
 std::vector<double> result_numbers(const TrialResult& r, long row) {
@@ -35,7 +35,7 @@ std::vector<double> result_numbers(const TrialResult& r, long row) {
           o.v_plan.z(), o.dir_plan_tcp.x(), o.dir_plan_tcp.y(), o.dir_plan_tcp.z(), o.finger_axis_z, o.v_plan.norm() > 0 ? o.v_release.norm() / o.v_plan.norm() : nan,
           angle_deg(o.v_release, o.v_plan), o.w_release.x(), o.w_release.y(), o.w_release.z(), o.w_plan.x(),
           o.w_plan.y(), o.w_plan.z(), o.cross.x(), o.cross.y(), o.land_error, static_cast<double>(o.first_hit),
-          o.rest.x(), o.rest.y(), o.rest.z(), o.settled ? 1.0 : 0.0, o.in_box ? 1.0 : 0.0, o.breach ? 1.0 : 0.0, kDeg * o.tilt,
+          o.rest.x(), o.rest.y(), o.rest.z(), o.settled ? 1.0 : 0.0, o.in_box ? 1.0 : 0.0, o.breach ? 1.0 : 0.0, o.hit_arm ? 1.0 : 0.0, kDeg * o.tilt,
           std::isnan(o.tilt) ? nan : (o.upright ? 1.0 : 0.0), o.t_end,
           static_cast<double>(o.steps)};
 }
@@ -51,7 +51,7 @@ std::vector<Cell> result_cells(const TrialResult& r, long row) {
     else if ((name == "upright" || name == "tilt_deg") && std::isnan(v[i]))
       c.emplace_back();  // a ball has no such outcome
     else if (name == "throw" || name == "row" || name == "trial" || name == "steps" || name == "settled" ||
-             name == "in_box" || name == "upright")
+             name == "in_box" || name == "upright" || name == "breach" || name == "hit_arm")
       c.push_back(Cell::of_integer(static_cast<long long>(v[i])));
     else
       c.push_back(v[i]);

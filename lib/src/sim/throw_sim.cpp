@@ -112,7 +112,8 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
   const int n = tr.dof();
   const int qo = model_.object_qpos_, vo = model_.object_dof_;
 
-  bool freed = false;
+  bool freed = false, released = false;  // the hold ended; the release contact ended
+  double t_last_arm = 0;                  // last arm contact of the release
   double t_still = -1, t_ground = -1, t_trapped = -1;
   const auto trapped = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
     return std::abs(p.x() - target.x()) < hx && std::abs(p.y() - target.y()) < hy && p.z() > floor_z &&
@@ -162,6 +163,7 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
       attach();
       mark_release(t);
       out.t_open = t;
+      t_last_arm = t;
     }
     if (trace) {
       TracePoint p;
@@ -195,7 +197,14 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
       }
       if (other == GeomRole::ground) ground_contact = true;
     }
-    if (arm_contact) mark_release(tn);
+    if (!released && !arm_contact && tn - t_last_arm > kReleaseGap) released = true;
+    if (arm_contact && !released) {
+      mark_release(tn);
+      t_last_arm = tn;
+    } else if (arm_contact && !out.hit_arm) {
+      out.hit_arm = true;
+      out.t_hit_arm = tn;
+    }
     if (ground_contact && t_ground < 0) {
       t_ground = tn;
       if (bottle && tn > out.t_release) {  // where the bottle's base centre is when it touches down

@@ -63,6 +63,7 @@ double batch_memory(const std::vector<trajectory::TrajectoryRecord>& records, co
 struct BatchSummary {
   long trials = 0, in_box = 0, crossed = 0;
   long upright = 0;   //!< trials whose bottle stands (ThrowOutcome::upright)
+  long hit_arm = 0;   //!< trials whose object touched the arm again after the release
   long breached = 0;  //!< trials whose ball sank through a box slab (ThrowOutcome::breach)
   //! Landing error at the target height (a bottle: where it touches the ground) [m].
   double median_error = 0, p95_error = 0, max_error = 0;

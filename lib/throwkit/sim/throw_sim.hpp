@@ -40,6 +40,10 @@ struct StopRule {
   double after_ground = 0.05; //!< a ground contact ends a ball's run this much later [s]
 };
 
+//! A gap in the object's contact with the arm longer than this ends the release [s]: a ball that
+//! rubs along a pad may lose and regain contact for a few steps.
+inline constexpr double kReleaseGap = 0.02;
+
 //! The first thing the ball touches after leaving the hand.
 enum class FirstHit { none = 0, box_floor = 1, box_wall = 2, ground = 3 };
 const char* first_hit_name(FirstHit h);
@@ -59,7 +63,9 @@ struct ThrowOutcome {
   double t_command = 0;      //!< gripper open command [s]
   double t_open = 0;         //!< the hold ends, fingers start to open [s]
   double t_release_plan = 0; //!< planned release [s]
-  double t_release = 0;      //!< last contact of the ball with the hand or arm (t_open without one) [s]
+  //! The end of the release contact: the last step touching the hand or arm in the first stretch
+  //! of contact after the hold ends, gaps up to kReleaseGap included (t_open without one) [s].
+  double t_release = 0;
   Eigen::Vector3d p_release, v_release, w_release;  //!< simulated at t_release [m, m/s, rad/s]
   Eigen::Vector3d p_plan, v_plan, w_plan;           //!< planned tip state at t_release_plan (the file's
                                                     //!< plan, whatever the playback rate)
@@ -86,6 +92,10 @@ struct ThrowOutcome {
   //! contact let it sink deeper than the slab can hold, and MuJoCo pushes it out of the far side.
   //! Thicker slabs (BoxSpec) or a stiffer solref fix that; such a row is not physics.
   bool breach = false;
+  //! The object touched the arm again after the release contact (e.g. a ball or bottle flying back
+  //! onto the robot); t_hit_arm: the first such contact [s] (NaN without one).
+  bool hit_arm = false;
+  double t_hit_arm = std::numeric_limits<double>::quiet_NaN();
   //! A bottle's axis at the end from the downward vertical [rad] (NaN for a ball), and whether it
   //! rested within ObjectSpec::upright_tol of it: it stands on its base.
   double tilt = std::numeric_limits<double>::quiet_NaN();
