@@ -156,6 +156,11 @@ run 3 -i "$T/ftraj.tkb" --flipset "$T/f2.tkb"
 one_line "another FLIPSET" "it was not planned from this FLIPSET"
 run 3 -i "$T/ftraj.tkb" --flipset "$T/missing.tkb"
 one_line "missing FLIPSET" "missing.tkb"
+head -c 1000 "$T/f.tkb" >"$T/ftrunc.tkb"
+run 3 -i "$T/ftraj.tkb" --flipset "$T/ftrunc.tkb"
+one_line "truncated FLIPSET" "truncated"
+run 2 -i "$T/ftraj.tkb" --flipset "$T/f.tkb" -o "$T/f.tkb"
+one_line "-o over the FLIPSET" "is the --flipset input"
 
 [ "$fails" -eq 0 ] && echo "cli_throw_sim: all checks passed"
 exit $((fails > 0))
