@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Planned vs simulated flight of one throw from a throw-sim --trace CSV, as a PNG side view:
 # height against the horizontal distance along the planned throw, for the hand while it holds the
-# ball, the ball once free (MuJoCo) and the planner's point-mass parabola.
+# ball, the ball once free (MuJoCo) and the planner's point-mass parabola. OBJECT=bottle in the
+# environment labels a --flipset trace (its points are the bottle's centre of mass).
 #   scripts/plot_sim.sh TRACE.csv OUT.png [THROW [TRIAL]]     (default: throw 0, trial 0)
 # Exit 2 bad command line, 3 bad or unreadable trace, 4 gnuplot missing or failed.
 set -euo pipefail
@@ -10,6 +11,11 @@ plot_usage 2 "$@"
 trace=$1
 png=$2
 throw=${3:-0}
+if [ "${OBJECT:-ball}" = bottle ]; then
+  held="bottle's centre of mass, held" free="bottle's centre of mass, MuJoCo" planned="planned centre-of-mass flight"
+else
+  held="ball held by the hand" free="ball, MuJoCo" planned="planned point-mass flight"
+fi
 trial=${4:-0}
 [[ $throw =~ ^[0-9]+$ && $trial =~ ^[0-9]+$ ]] || plot_die 2 "THROW and TRIAL must be whole numbers (got '$throw', '$trial')"
 plot_png "$png"
@@ -45,9 +51,9 @@ set ylabel "height z [m]"
 set size ratio -1
 set key top right
 set grid
-plot "$tmp/hand.dat" using 1:2 with lines lw 2 lc rgb "#888888" title "ball held by the hand", \
-     "$tmp/ball.dat" using 1:2 with lines lw 2 lc rgb "#1f77b4" title "ball, MuJoCo", \
-     "$tmp/plan.dat" using 1:2 with lines lw 2 dt 2 lc rgb "#d62728" title "planned point-mass flight"
+plot "$tmp/hand.dat" using 1:2 with lines lw 2 lc rgb "#888888" title "$held", \
+     "$tmp/ball.dat" using 1:2 with lines lw 2 lc rgb "#1f77b4" title "$free", \
+     "$tmp/plan.dat" using 1:2 with lines lw 2 dt 2 lc rgb "#d62728" title "$planned"
 GP
 plot_render "$tmp/plot.gp" "$png"
 echo "$PLOT_ME: wrote $png" >&2
