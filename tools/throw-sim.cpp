@@ -335,6 +335,10 @@ int body(int argc, char** argv) {
     meta.provenance.command = cli::command_line(argc, argv);
     meta.trajectory = input;
     meta.trajectory_sha256 = throwkit::sha256_file_hex(input);
+    if (flips) {
+      meta.flipset = flipset;
+      meta.flipset_sha256 = throwkit::sha256_file_hex(flipset);
+    }
     meta.scene = spec;
     meta.batch = bo;
     std::vector<long> rows;

@@ -36,6 +36,10 @@ tkb::SchemaWriter make_simresult_writer(const std::vector<TrialResult>& results,
   const BatchOptions& b = m.batch;
   w.set_meta("trajectory", m.trajectory);
   w.set_meta("trajectory_sha256", m.trajectory_sha256);
+  if (!m.flipset.empty()) {
+    w.set_meta("flipset", m.flipset);
+    w.set_meta("flipset_sha256", m.flipset_sha256);
+  }
   w.set_meta("timestep", s.timestep);
   w.set_meta("box_size", list(s.box.size));
   w.set_meta("ground_z", s.ground_z);

@@ -18,8 +18,11 @@ tkb::Schema make() {
       {"trajectory", MetaType::text, "", "the TRAJECTORY file simulated, path as given"},
       {"trajectory_sha256", MetaType::sha256, "", "SHA-256 of its content"},
       {"timestep", MetaType::real, "s", "simulation step"},
-      {"box_size", MetaType::list, "m", "inner x, y size and depth of the box"},
-      {"ground_z", MetaType::real, "m", "ground plane height"},
+      {"flipset", MetaType::text, "", "bottle flips: the FLIPSET they were planned from, path as given",
+       tkb::Presence::optional},
+      {"flipset_sha256", MetaType::sha256, "", "bottle flips: SHA-256 of the FLIPSET", tkb::Presence::optional},
+      {"box_size", MetaType::list, "m", "inner x, y size and depth of the box (a ball's scene; a bottle has none)"},
+      {"ground_z", MetaType::real, "m", "ground plane height (a bottle's landing surface, the FLIPSET's land_z)"},
       {"object", MetaType::text, "", "what was thrown: `ball`, or `bottle m1=... m2=... length=... height=... "
                                       "radius=...` [kg, m] (flip-solve's, from its FLIPSET)"},
       {"object_radius", MetaType::real, "m", "ball radius (a bottle: its radius)"},

@@ -16,6 +16,7 @@ namespace throwkit::sim {
 struct SimresultMeta {
   tkb::Provenance provenance;
   std::string trajectory, trajectory_sha256;
+  std::string flipset, flipset_sha256;  //!< the FLIPSET of a bottle flip run ("" for a ball's)
   SceneSpec scene;
   BatchOptions batch;
 };
