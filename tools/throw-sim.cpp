@@ -266,7 +266,7 @@ int body(int argc, char** argv) {
   const bool flips = !flipset.empty();
   std::vector<Eigen::Vector3d> targets;
   if (flips) {
-    const throwkit::FlipsetFile f = throwkit::read_flipset(flipset, robot.dof());
+    const throwkit::FlipsetFile f = throwkit::read_flipset(flipset, robot);
     spec.object = sim::bottle_object(f, spec.object.upright_tol);
     spec.gravity = f.bottle.gravity;
     if (!(f.land_z <= 0))

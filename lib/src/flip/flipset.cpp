@@ -154,16 +154,17 @@ BottleParams parse_bottle(const std::string& path, const std::string& text, doub
 
 }  // namespace
 
-FlipsetFile read_flipset(const std::string& path, int dof) {
+FlipsetFile read_flipset(const std::string& path, const RobotModel& robot) {
+  const int dof = robot.dof();
   const tkb::File f = tkb::File::open(path);
   if (f.kind() != tkb::kKindFlipset) throw file_error(path, "is a " + f.kind() + " file, need a FLIPSET file");
+  require_made_for(f, robot);
   FlipsetFile out;
   out.bottle = parse_bottle(path, f.meta_required("bottle"), f.meta_double("gravity"));
   out.bottle_axis = parse_axis(path, f.meta_required("bottle_axis"));
   out.land_z = f.meta_double("land_z");
   out.land_pitch = f.meta_double("land_pitch");
   out.grip_height = f.meta_double("grip_height");
-  out.robot_sha256 = f.meta("robot_sha256").value_or("");
   const tkb::ArrayInfo& a = f.require("flips", tkb::DType::f64, 2);
   const auto col = [&](const std::string& name) -> long {
     const auto it = std::find(a.columns.begin(), a.columns.end(), name);

@@ -17,8 +17,9 @@ ObjectSpec bottle_object(const FlipsetFile& flips, double upright_tol) {
   return o;
 }
 
-Eigen::Vector3d flip_landing_point(const RobotModel& robot, const FlipsetFile& flips, long row) {
-  Kinematics kin(robot);
+namespace {
+
+Eigen::Vector3d landing_point(Kinematics& kin, const FlipsetFile& flips, long row) {
   const Eigen::Vector3d tip = kin.position(flips.q[static_cast<std::size_t>(row)]);
   const Eigen::Vector2d e_r = tip.head<2>().normalized();  // flip-solve refuses a tip on the axis
   const double x = flips.land_x[static_cast<std::size_t>(row)] + flips.bottle.height * std::cos(flips.land_pitch);
@@ -26,12 +27,16 @@ Eigen::Vector3d flip_landing_point(const RobotModel& robot, const FlipsetFile& f
   return {x * e_r.x(), x * e_r.y(), z};
 }
 
+}  // namespace
+
+Eigen::Vector3d flip_landing_point(const RobotModel& robot, const FlipsetFile& flips, long row) {
+  Kinematics kin(robot);
+  return landing_point(kin, flips, row);
+}
+
 std::vector<Eigen::Vector3d> flip_targets(const trajectory::TrajectoryFile& file, const FlipsetFile& flips,
                                           const RobotModel& robot, const std::string& flips_path) {
-  if (!flips.robot_sha256.empty() && flips.robot_sha256 != robot.urdf_sha256())
-    throw file_error(flips_path, "made for another robot: its URDF has SHA-256 " + flips.robot_sha256.substr(0, 12) +
-                                     "..., the robot given has " + robot.urdf_sha256().substr(0, 12) + "... (" +
-                                     robot.urdf_path() + ")");
+  Kinematics kin(robot);  // once: its solvers are built from the chain
   std::vector<Eigen::Vector3d> out;
   for (std::size_t k = 0; k < file.records.size(); ++k) {
     const trajectory::TrajectoryRecord& r = file.records[k];
@@ -42,7 +47,7 @@ std::vector<Eigen::Vector3d> flip_targets(const trajectory::TrajectoryFile& file
     if (!(off <= 1e-6))
       throw file_error(flips_path, which + ": its release configuration differs from the row's by " +
                                        format_printf("%.3g", off) + " rad; it was not planned from this FLIPSET");
-    out.push_back(flip_landing_point(robot, flips, r.row));
+    out.push_back(landing_point(kin, flips, r.row));
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include "throwkit/core/error.hpp"
 #include "throwkit/core/value_error.hpp"
 #include "throwkit/io/tkb.hpp"
+#include "throwkit/robot/robot_provenance.hpp"
 
 namespace throwkit::trajectory {
 
@@ -16,17 +17,8 @@ std::vector<ReleaseRow> read_release_states(const std::string& path, const Robot
   const tkb::File f = tkb::File::open(path);
   if (f.kind() != kKindThrowset && f.kind() != tkb::kKindFlipset)
     throw file_error(path, "is a " + f.kind() + " file, need a THROWSET or FLIPSET file");
-  // Release states are joint values of one arm: another robot's (or chain's) would be planned
-  // as if they were this one's. A file without the keys (hand-made) is taken as it is.
-  const std::string sha = f.meta("robot_sha256").value_or("");
-  if (!sha.empty() && sha != robot.urdf_sha256())
-    throw file_error(path, "made for another robot: its URDF '" + f.meta("robot").value_or("?") + "' has SHA-256 " +
-                               sha.substr(0, 12) + "..., the robot given has " + robot.urdf_sha256().substr(0, 12) +
-                               "... (" + robot.urdf_path() + ")");
-  const std::string base = f.meta("base").value_or(""), tip = f.meta("tip").value_or("");
-  if ((!base.empty() && base != robot.base_link()) || (!tip.empty() && tip != robot.tip_link()))
-    throw file_error(path, "made for the chain " + base + " -> " + tip + ", the robot given has " + robot.base_link() +
-                               " -> " + robot.tip_link());
+  // another robot's (or chain's) release states would be planned as if they were this one's
+  require_made_for(f, robot);
   const std::string array = f.kind() == kKindThrowset ? "throws" : "flips";
   const tkb::ArrayInfo& a = f.require(array, tkb::DType::f64, 2);
   const auto col = [&](const std::string& name, bool required) -> long {

@@ -40,12 +40,12 @@ struct FlipsetFile {
   double land_z = 0;               //!< landing surface height [m]
   double land_pitch = 0;           //!< bottle pitch at touchdown [rad]
   double grip_height = 0;          //!< top above the surface at touchdown [m]
-  std::string robot_sha256;        //!< "" when the file has none
   std::vector<Eigen::VectorXd> q;  //!< release configuration per row [rad]
   std::vector<double> land_x;      //!< top's touchdown distance from the base z axis per row [m]
 };
 
-//! Reads PATH. Errors (file_error): not a FLIPSET, a missing or malformed key or column.
-FlipsetFile read_flipset(const std::string& path, int dof);
+//! Reads PATH's flips of `robot`'s arm. Errors (file_error): not a FLIPSET, made for another
+//! robot or chain (require_made_for), a missing or malformed key or column.
+FlipsetFile read_flipset(const std::string& path, const RobotModel& robot);
 
 }  // namespace throwkit

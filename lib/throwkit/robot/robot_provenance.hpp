@@ -5,6 +5,7 @@
 #include <string>
 
 #include "throwkit/io/provenance.hpp"
+#include "throwkit/io/tkb.hpp"
 #include "throwkit/robot/robot.hpp"
 
 namespace throwkit {
@@ -12,5 +13,10 @@ namespace throwkit {
 //! Provenance of a file computed for `robot` with the limits profile at `limits_path` (hashed
 //! here; a missing file is input_error). `tool` and `command` are left to the caller.
 tkb::Provenance robot_provenance(const RobotModel& robot, const std::string& limits_path);
+
+//! Joint values in `f` are of one arm: file_error naming the file when its `robot_sha256` is not
+//! `robot`'s URDF's or its `base`/`tip` are another chain's. A file without the keys (hand-made)
+//! is taken as it is.
+void require_made_for(const tkb::File& f, const RobotModel& robot);
 
 }  // namespace throwkit

@@ -25,8 +25,8 @@ ObjectSpec bottle_object(const FlipsetFile& flips, double upright_tol);
 Eigen::Vector3d flip_landing_point(const RobotModel& robot, const FlipsetFile& flips, long row);
 
 //! The landing point of every trajectory's FLIPSET row. file_error (exit 3) naming FLIPS_PATH when
-//! the FLIPSET was made for another robot, a trajectory's row is past its last row, or a
-//! trajectory's release configuration is not that row's (1e-6 rad): it was not planned from it.
+//! a trajectory's row is past its last row, or a trajectory's release configuration is not that
+//! row's (1e-6 rad): it was not planned from it. (read_flipset checks the robot.)
 std::vector<Eigen::Vector3d> flip_targets(const trajectory::TrajectoryFile& file, const FlipsetFile& flips,
                                           const RobotModel& robot, const std::string& flips_path);
 
