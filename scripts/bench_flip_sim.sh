@@ -2,8 +2,9 @@
 # throw-sim on flip-solve's bottle flips (docs/BENCHMARKS.md, "throw-sim: bottle flips"): the
 # report's grid (joints 2, 4, 6 every 0.1 rad, q7 = pi/4) without the Cartesian cap, as the report
 # simulated its flips; throw-traj with the joint limits only; every feasible trajectory simulated
-# with the bottle. Prints the share that stands, the landing error, the release, and how MuJoCo's
-# verdict compares with bottle-sim's planar impact model on the same planned release state.
+# with the bottle. Prints throw-sim's summary (the share that stands, the landing error), and
+# how MuJoCo's verdict compares with bottle-sim's planar impact model on the same planned release
+# state.
 #   scripts/bench_flip_sim.sh [BIN_DIR [OUT_DIR]]
 set -euo pipefail
 BIN=${1:-build/bin}
@@ -21,13 +22,12 @@ echo "flips: $(($(wc -l <"$OUT/flips.csv") - 1)) feasible, $(($(wc -l <"$OUT/fsi
 cat "$OUT/fsim.err"
 echo "CPU: $(cat "$OUT/fsim.time") s for the batch (one thread)"
 "$PY" - "$BIN" "$OUT" <<'PYEOF'
-import csv, statistics, subprocess, sys
+import csv, subprocess, sys
 bin_dir, out = sys.argv[1], sys.argv[2]
 release = list(csv.reader(open(f"{out}/release.csv")))[1:]
 flips = list(csv.DictReader(open(f"{out}/flips.csv")))
 rows = list(csv.DictReader(open(f"{out}/fsim.csv")))
 table = {}
-errors = []
 for r in rows:
     k = int(r["row"])
     rel, f = release[k], flips[k]
@@ -38,11 +38,6 @@ for r in rows:
     clean = r["hit_arm"] == "0" and r["first_hit"] == "ground"
     mj = "upright" if r["upright"] == "1" else "toppled"
     table[(clean, mj, model)] = table.get((clean, mj, model), 0) + 1
-    if r["land_error"] not in ("", "nan"):
-        errors.append(float(r["land_error"]))
-errors.sort()
-q = lambda p: errors[min(len(errors) - 1, int(p * (len(errors) - 1) + 0.5))]
-print(f"landing error of the base centre: median {q(0.5):.4f} m, p95 {q(0.95):.4f} m, max {errors[-1]:.4f} m ({len(errors)} touched down)")
 print("release clean (touched the ground, no arm contact after the release) | MuJoCo | impact model | flips")
 for key in sorted(table):
     print(f"{key[0]} | {key[1]} | {key[2]} | {table[key]}")
