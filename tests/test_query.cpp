@@ -17,6 +17,7 @@
 #include "throwkit/core/error.hpp"
 #include "throwkit/hedgehog/hedgehog_build.hpp"
 #include "throwkit/hedgehog/hedgehog_file.hpp"
+#include "throwkit/query/match_bounds.hpp"
 #include "throwkit/query/throw_query.hpp"
 #include "throwkit/query/throw_solver.hpp"
 #include "throwkit/robot/revolute_chain.hpp"
@@ -73,6 +74,18 @@ query::ThrowLimits limits() {
   l.q_max = panda().robot.limits().q_max;
   l.dq_max = panda().robot.limits().dq_max;
   return l;
+}
+
+// The same with the default build's caps (1.7 m/s, 2.5 rad/s).
+query::ThrowLimits capped_limits() {
+  query::ThrowLimits l = limits();
+  l.speed_cap = 1.7;
+  l.rotation_cap = 2.5;
+  return l;
+}
+
+query::ThrowSolver gravity_solver(const RevoluteChain& chain, const query::ThrowLimits& lim) {
+  return query::ThrowSolver(chain, lim, flight::Model{9.81, 0, flight::kDefaultTolerance}, chain.links()[0].t.head<2>());
 }
 
 std::vector<Eigen::Vector3d> random_targets(int n, unsigned seed) {
@@ -215,12 +228,127 @@ TEST_F(QueryTest, BestOnlyMatchFindsTheSameBestStates) {
   EXPECT_GT(matched, 100) << "too few matches for the comparison to mean anything";
 }
 
+// The slot prefilter's speed bound (match_bounds.hpp) against the BRT states it speaks for:
+// never above the slowest state of a (pitch cell, distance window, drop) box, for a gravity
+// and a drag BRT, and (gravity) close enough to it to prune.
+TEST_F(QueryTest, SlotSpeedBoundNeverPrunesAMatchingState) {
+  const HedgehogView& h = fixed_->view;
+  const brt::BrtFile drag = brt_file(0.1, "brt_drag_bound.tkb");
+  for (const brt::BrtFile* b : {static_cast<const brt::BrtFile*>(brt_), &drag}) {
+    const query::BrtIndex index(b->states, b->rows, h.grid.z, h.grid.gamma, query::BrtBinning{});
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(0, 1);
+    int checked = 0, pruned = 0;
+    for (int round = 0; round < 400; ++round) {
+      const int64_t ig = static_cast<int64_t>(u(rng) * h.grid.gamma.count) % h.grid.gamma.count;
+      const auto [lo, hi] = index.pitch_range(ig);
+      const query::PitchBand band = query::PitchBand::of(lo, hi);
+      const double r = 0.2 + 2.8 * u(rng), r_lo = r - 0.05, r_hi = r + 0.05, dz = -1 + 2.5 * u(rng);
+      double slowest = INFINITY;
+      for (const auto& e : index.states(ig))
+        if (e.dist > r_lo && e.dist < r_hi && e.dz <= dz) slowest = std::min(slowest, e.v);
+      if (!std::isfinite(slowest)) continue;
+      ++checked;
+      EXPECT_TRUE(query::may_be_slower(band, slowest * (1 + 1e-12), b->gravity, r_lo, r_hi, dz))
+          << "pitch cell " << ig << " r " << r << " dz " << dz << " slowest " << slowest;
+      if (!query::may_be_slower(band, 0.9 * slowest, b->gravity, r_lo, r_hi, dz)) ++pruned;
+    }
+    EXPECT_GT(checked, 150) << b->dynamics;
+    // Drag raises the states' speeds above the gravity bound: it stays valid but prunes less.
+    if (b->drag == 0) {
+      EXPECT_GT(pruned, checked / 2) << "the bound should be within 10% of the slowest state";
+    }
+  }
+}
+
+// The palm prefilter (match_bounds.hpp's into_palm, with the hand's z axis from this test's
+// own KDL forward kinematics): a direction it rules out never gives a throw, and it rules out
+// some of those the solver drops.
+TEST_F(QueryTest, PalmPrefilterOnlyRulesOutThrowsTheSolverDrops) {
+  const RevoluteChain chain = RevoluteChain::from_kdl(panda().robot.chain());
+  query::ThrowSolver solver = gravity_solver(chain, limits());
+  const HedgehogView& v = fixed_->view;
+  const int n = v.dof;
+  const Eigen::Vector2d axis = chain.links()[0].t.head<2>();
+  const double slack = 0.5 * v.grid.gamma.step;
+  KDL::ChainFkSolverPos_recursive fk(panda().robot.chain());
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(0, 1);
+  int ruled_out = 0, solved = 0;
+  for (int64_t row = 0; row < v.configs_count; row += 5) {
+    KDL::JntArray q(n);
+    for (int i = 0; i < n; ++i) q(i) = v.configs[row * n + i];
+    KDL::Frame f;
+    fk.JntToCart(q, f);
+    const Eigen::Vector2d er = (Eigen::Vector2d(f.p.x(), f.p.y()) - axis).normalized();
+    const KDL::Vector hz = f.M.UnitZ();
+    const double z[3] = {hz.x() * er.x() + hz.y() * er.y(), -hz.x() * er.y() + hz.y() * er.x(), hz.z()};
+    for (int k = 0; k < 6; ++k) {
+      const double phi = v.grid.phi.value(static_cast<int64_t>(u(rng) * v.grid.phi.count) % v.grid.phi.count);
+      const double gam = v.grid.gamma.value(static_cast<int64_t>(u(rng) * v.grid.gamma.count) % v.grid.gamma.count);
+      const bool palm = query::into_palm(z, std::cos(phi), std::sin(phi), std::cos(gam - slack), std::sin(gam - slack),
+                                         std::cos(gam + slack), std::sin(gam + slack));
+      const Eigen::Vector3d target(-2 + 4 * u(rng), -2 + 4 * u(rng), -1 + 1.5 * u(rng));
+      query::Throw t;
+      query::Drop why = query::Drop::geometry;
+      const bool ok = solver.solve(&v.configs[row * n], target, phi, gam, query::Aim::turn_joint1, slack, t, &why);
+      solved += ok;
+      if (palm) {
+        ++ruled_out;
+        EXPECT_FALSE(ok) << "row " << row << " phi " << phi << " gamma " << gam;
+      }
+    }
+  }
+  EXPECT_GT(solved, 20);
+  EXPECT_GT(ruled_out, 20) << "too few directions into the palm for the check to mean anything";
+}
+
+// With lowest_peak = false the solver hands back a throw within every limit, and lower_peak
+// then gives the joint velocity the default solve gives (the same lowest peak ratio).
+TEST_F(QueryTest, DeferredLowestPeakMatchesTheDefaultSolve) {
+  const RevoluteChain chain = RevoluteChain::from_kdl(panda().robot.chain());
+  const query::ThrowLimits lim = capped_limits();
+  query::ThrowSolver a = gravity_solver(chain, lim), b = gravity_solver(chain, lim);
+  const HedgehogView& v = fixed_->view;
+  const int n = v.dof;
+  const auto targets = random_targets(20, 43);
+  int deferred = 0;
+  for (int64_t row = 0; row < v.configs_count; row += 3) {
+    for (const auto& t : targets) {
+      query::Throw ta, tb;
+      query::Drop wa = query::Drop::geometry, wb = query::Drop::geometry;
+      const bool oa = a.solve(&v.configs[row * n], t, 0.0, 0.6, query::Aim::turn_joint1, 0.04, ta, &wa);
+      const bool ob = b.solve(&v.configs[row * n], t, 0.0, 0.6, query::Aim::turn_joint1, 0.04, tb, &wb, nullptr, false);
+      ASSERT_EQ(oa, ob) << "row " << row;
+      if (!oa) continue;
+      EXPECT_EQ(ta.margin, tb.margin);
+      EXPECT_TRUE(ta.peak_lowest);
+      if (tb.peak_lowest) {
+        EXPECT_LT((ta.dq - tb.dq).cwiseAbs().maxCoeff(), 1e-12);
+        continue;
+      }
+      ++deferred;
+      Eigen::Matrix<double, 6, Eigen::Dynamic> J6(6, n);
+      Eigen::Vector3d p;
+      chain.jacobian(tb.q.data(), p, J6);
+      // Before lower_peak: every limit holds already.
+      EXPECT_LT((J6.topRows<3>() * tb.dq - tb.velocity).norm(), 1e-9);
+      EXPECT_LE((J6.bottomRows<3>() * tb.dq).norm(), lim.rotation_cap * (1 + 1e-9));
+      EXPECT_LE(tb.peak_dq_ratio, 1 + 1e-9);
+      ASSERT_TRUE(b.lower_peak(tb));
+      EXPECT_TRUE(tb.peak_lowest);
+      EXPECT_NEAR(tb.peak_dq_ratio, ta.peak_dq_ratio, 1e-9) << "row " << row;
+      EXPECT_LT((J6.topRows<3>() * tb.dq - tb.velocity).norm(), 1e-9);
+      EXPECT_LE((J6.bottomRows<3>() * tb.dq).norm(), lim.rotation_cap * (1 + 1e-9));
+    }
+  }
+  EXPECT_GT(deferred, 5) << "too few rotation-capped throws for the comparison to mean anything";
+}
+
 // A target's throws depend on it alone: planned after other targets (the rotation-capped LP's
 // warm starts and proofs left behind) or first, they are the same numbers.
 TEST_F(QueryTest, ThrowsDoNotDependOnTheTargetsPlannedBefore) {
-  query::ThrowLimits lim = limits();
-  lim.rotation_cap = 2.5;  // exercises the boxed LP and its history
-  lim.speed_cap = 1.7;
+  const query::ThrowLimits lim = capped_limits();  // exercises the boxed LP and its history
   query::QueryOptions o;
   auto a = query::ThrowQuery(fixed_->view, *brt_, panda().robot, lim, o);
   auto b = query::ThrowQuery(fixed_->view, *brt_, panda().robot, lim, o);
@@ -283,10 +411,7 @@ TEST_F(QueryTest, EveryThrowLandsWithin1mmByAnIndependentPath) {
 // KDL's Jacobian, and lands within 1 mm; some need the rotation-boxed LP (a component of the
 // angular velocity on the box's face cap/sqrt(3)) and some candidates are refused by it.
 TEST_F(QueryTest, CappedThrowsKeepBothCapsByAnIndependentPath) {
-  query::ThrowLimits lim = limits();
-  lim.speed_cap = 1.7;
-  lim.rotation_cap = 2.5;
-  auto q = query::ThrowQuery(fixed_->view, *brt_, panda().robot, lim, query::QueryOptions());
+  auto q = query::ThrowQuery(fixed_->view, *brt_, panda().robot, capped_limits(), query::QueryOptions());
   const KDL::Chain& chain = panda().robot.chain();
   int reached = 0, on_box_face = 0, refused = 0;
   for (const auto& t : random_targets(150, 31)) {
@@ -316,11 +441,7 @@ TEST_F(QueryTest, CappedThrowsKeepBothCapsByAnIndependentPath) {
 // and sin) finds the throws it finds computing them itself.
 TEST_F(QueryTest, SolverGivenKnownFactsFindsTheSameThrows) {
   const RevoluteChain chain = RevoluteChain::from_kdl(panda().robot.chain());
-  query::ThrowLimits lim = limits();
-  lim.speed_cap = 1.7;
-  lim.rotation_cap = 2.5;
-  query::ThrowSolver a(chain, lim, flight::Model{9.81, 0, flight::kDefaultTolerance}, chain.links()[0].t.head<2>());
-  query::ThrowSolver b(chain, lim, flight::Model{9.81, 0, flight::kDefaultTolerance}, chain.links()[0].t.head<2>());
+  query::ThrowSolver a = gravity_solver(chain, capped_limits()), b = gravity_solver(chain, capped_limits());
   const HedgehogView& v = fixed_->view;
   const int n = v.dof;
   const auto targets = random_targets(20, 41);

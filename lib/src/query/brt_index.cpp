@@ -20,6 +20,7 @@ BrtIndex::BrtIndex(const double* states, int64_t rows, const GridAxis& z, const 
   if (!(bucket >= 0)) throw ValueError("dz_bucket", "dz bucket width must be >= 0 [m], got " + format_double(bucket));
   w_ = bucket > 0 ? bucket : (z.count > 1 && z.step > 0 ? z.step : 0.05);
   states_.assign(static_cast<size_t>(gamma.count), {});
+  pitch_range_.assign(static_cast<size_t>(gamma.count), {INFINITY, -INFINITY});
   // Pitch cells are only reachable for slopes v_z / v_r inside the axis widened by its binning;
   // the slope test (v_r > 0 in every BRT state) skips atan2 for the many states outside.
   const double reach = (bin_.rule == Binning::nearest && gamma.count > 1 && gamma.step > 0 ? 0.5 * gamma.step : bin_.gamma_tol) + 1e-9;
@@ -36,7 +37,10 @@ BrtIndex::BrtIndex(const double* states, int64_t rows, const GridAxis& z, const 
     if (g0 > g1) continue;
     const BrtEntry e{s[brt::kDist], s[brt::kDz], std::sqrt(vr * vr + vz * vz), r};
     if (!std::isfinite(e.dist) || !std::isfinite(e.dz) || !std::isfinite(e.v)) continue;
-    for (int64_t g = g0; g <= g1; ++g) states_[g].push_back(e);
+    for (int64_t g = g0; g <= g1; ++g) {
+      states_[g].push_back(e);
+      pitch_range_[g] = {std::min(pitch_range_[g].first, pitch), std::max(pitch_range_[g].second, pitch)};
+    }
     lo = std::min(lo, e.dz);
     hi = std::max(hi, e.dz);
   }

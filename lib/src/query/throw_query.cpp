@@ -8,6 +8,7 @@
 #include "throwkit/core/format.hpp"
 #include "throwkit/core/value_error.hpp"
 #include "throwkit/query/throw_checker.hpp"
+#include "throwkit/query/match_bounds.hpp"
 #include "throwkit/query/throw_geometry.hpp"
 #include "throwkit/robot/revolute_chain.hpp"
 
@@ -38,14 +39,6 @@ constexpr double kAbsurd = 1000.0;       // [m]: a target farther than this is n
 constexpr int64_t kDefaultCandidates = 64;
 constexpr size_t kEnoughSolved = 2;      // exact throws compared before the best is chosen
 constexpr size_t kWaiting = 8;           // candidates gathered before the best-first search pops
-
-// Lowest speed that reaches horizontal distance r at drop dz (release above the box) under
-// gravity alone, at the best pitch: v^2 = g (sqrt(r^2 + dz^2) - dz). Drag only raises it.
-double min_speed(double g, double r, double dz) {
-  const double hyp = std::sqrt(r * r + dz * dz);
-  const double e = dz > 0 ? r * r / (hyp + dz) : hyp - dz;
-  return std::sqrt(g * e);
-}
 
 struct Candidate {
   double raw;   // vmax - v
@@ -86,6 +79,11 @@ struct ThrowQuery::Impl {
   ThrowChecker checker;
   ThrowLimits lim;
   std::vector<Cell> cells;
+  struct CellBound {  // a cell's squared bound test, as plan() uses it
+    double a, b, c;   // k^2 + 2 k w, 2 k, k + w: k = Cell::reach, w = top of its height window at z_B = 0
+  };
+  std::vector<CellBound> bounds_;  // per cell
+  std::vector<size_t> id_cells_;   // the cells of grid d id are [id_cells_[id], id_cells_[id + 1])
   std::vector<double> dir_vmax;  // per cell and yaw: the largest vmax over pitch and k
   std::vector<double> sin_phi, cos_phi;  // of the hedgehog's yaw axis
   std::vector<double> r_min_, dz_hi_;    // per-target scratch: shortest flight per d, drop per z
@@ -93,6 +91,11 @@ struct ThrowQuery::Impl {
   std::vector<SlotQuery> qs_;
   std::unique_ptr<double[]> cos_sin_;  // per configuration row; see config_cos_sin()
   std::vector<unsigned char> cos_sin_ready_;
+  std::unique_ptr<double[]> hand_z_;   // per configuration row; see hand_z()
+  std::vector<unsigned char> hand_z_ready_;
+  std::vector<double> cos_lo_, sin_lo_, cos_hi_, sin_hi_;  // of each grid pitch -+ the solver's slack
+  std::vector<PitchBand> pitch_bands_;  // per pitch cell: its BRT states' pitches
+  bool palm_filter = false;  // skip slots whose velocity points into the palm (see into_palm)
   int64_t ip_straight = 0;               // yaw closest to 0: the shortest flight of a cell
   double vmax_all = 0;
   double d_min = INFINITY;  // smallest d of a non-empty cell [m]
@@ -117,19 +120,32 @@ struct ThrowQuery::Impl {
       cos_phi.push_back(std::cos(g.phi.value(ip)));
       if (std::fabs(g.phi.value(ip)) < std::fabs(g.phi.value(ip_straight))) ip_straight = ip;
     }
-    for (int64_t id = 0; id < nd; ++id)
+    const double slack = pitch_slack();
+    for (int64_t ig = 0; ig < ng; ++ig) {
+      const double gam = g.gamma.value(ig);
+      cos_lo_.push_back(std::cos(gam - slack)), sin_lo_.push_back(std::sin(gam - slack));
+      cos_hi_.push_back(std::cos(gam + slack)), sin_hi_.push_back(std::sin(gam + slack));
+    }
+    palm_filter = g.kind == HedgehogKind::fixed && !o.raw && 2 * slack < M_PI;
+    for (int64_t ig = 0; ig < ng; ++ig) pitch_bands_.push_back(PitchBand::of(index.pitch_range(ig).first, index.pitch_range(ig).second));
+    for (int64_t id = 0; id < nd; ++id) {
+      id_cells_.push_back(cells.size());
       for (int64_t iz = 0; iz < nz; ++iz) {
         double best = 0;
         for (int64_t k = slot(id, iz, 0, 0, 0); k < slot(id, iz, 0, 0, 0) + np * ng * K; ++k) best = std::max(best, h.vmax[k]);
         if (best > 0) {
           const double a = std::max(0.0, best - o.margin);
-          cells.push_back({id, iz, best, dir_vmax.size(), a * a / flight.gravity});
+          const double k = a * a / flight.gravity, w = index.z_cell_window(iz, 0.0).second;
+          cells.push_back({id, iz, best, dir_vmax.size(), k});
+          bounds_.push_back({k * k + 2 * k * w, 2 * k, k + w});
           for (int64_t ip = 0; ip < np; ++ip)
             dir_vmax.push_back(*std::max_element(h.vmax + slot(id, iz, ip, 0, 0), h.vmax + slot(id, iz, ip, 0, 0) + ng * K));
           if (g.kind == HedgehogKind::fixed) d_min = std::min(d_min, g.d.value(id));
         }
         vmax_all = std::max(vmax_all, best);
       }
+    }
+    id_cells_.push_back(cells.size());
   }
 
   int64_t slot(int64_t id, int64_t iz, int64_t ip, int64_t ig, int64_t k) const {
@@ -152,6 +168,40 @@ struct ThrowQuery::Impl {
     }
     return cs;
   }
+  // How far the solver may move a slot's pitch (ThrowSolver::solve's pitch_slack).
+  double pitch_slack() const { return 0.5 * h.grid.gamma.step; }
+  // The hand's z axis of a slot's configuration in the frame of its tip's outward radial
+  // direction (radial, tangential, up), computed the first time a target needs it. Turning
+  // joint 1 (vertical) turns the hand and that frame together, so the angle between the hand's
+  // z axis and a velocity of yaw phi and pitch gamma is the slot's own, whatever the box. Zero
+  // when the tip is on joint 1's axis (no radial direction).
+  const double* hand_z(int64_t s) {
+    const size_t row = static_cast<size_t>(h.config_row[s]);
+    if (!hand_z_) {
+      hand_z_.reset(new double[static_cast<size_t>(h.configs_count) * 3]);
+      hand_z_ready_.assign(static_cast<size_t>(h.configs_count), 0);
+    }
+    double* z = &hand_z_[row * 3];
+    if (!hand_z_ready_[row]) {
+      const Rigid pose = chain.pose(config(s));
+      const Eigen::Vector2d rel = pose.t.head<2>() - axis;
+      const double len = rel.norm();
+      const Eigen::Vector3d hz = pose.R.col(2);
+      if (len > 1e-9) {
+        const Eigen::Vector2d er = rel / len;
+        z[0] = hz.x() * er.x() + hz.y() * er.y(), z[1] = -hz.x() * er.y() + hz.y() * er.x(), z[2] = hz.z();
+      } else {
+        z[0] = z[1] = z[2] = 0;
+      }
+      hand_z_ready_[row] = 1;
+    }
+    return z;
+  }
+  // Whether slot s's throw points into the palm at every pitch the solver may try (the
+  // slot's pitch within +-pitch_slack(), yaw phi exactly): the solver would drop it as `palm`.
+  bool into_palm(int64_t s, int64_t ip, int64_t ig) {
+    return query::into_palm(hand_z(s), cos_phi[ip], sin_phi[ip], cos_lo_[ig], sin_lo_[ig], cos_hi_[ig], sin_hi_[ig]);
+  }
   Eigen::Vector3d tip(int64_t s) const {
     const double* t = &h.tip_pos[static_cast<size_t>(h.config_row[s]) * 3];
     return {t[0], t[1], t[2]};
@@ -165,27 +215,36 @@ struct ThrowQuery::Impl {
   // Queries of one cell for the expanded method (grid d, report §2.2). With `prefilter`
   // (z_B given), slots whose vmax cannot beat the lowest speed any matching state has are
   // left out: exact, the match result is the same.
-  void cell_queries(const Cell& c, double r_B, std::vector<SlotQuery>& out, const double* prefilter_zB = nullptr) const {
+  // With `palm_skipped`, slots into_palm() are left out too and counted there.
+  void cell_queries(const Cell& c, double r_B, std::vector<SlotQuery>& out, const double* prefilter_zB = nullptr,
+                    int64_t* palm_skipped = nullptr) {
     const double dz_hi = prefilter_zB ? index.z_cell_window(c.iz, *prefilter_zB).second : 0;
     const double d = h.grid.d.value(c.id);
     for (int64_t ip = 0; ip < np; ++ip) {
       const double r = flight_distance(r_B, d, sin_phi[ip], cos_phi[ip]);
       if (!std::isfinite(r)) continue;
-      const double v_lb = prefilter_zB ? min_speed(flight.gravity, std::max(0.0, r - opt.tol), dz_hi) : 0;
+      const double v_lb = prefilter_zB ? min_release_speed(flight.gravity, std::max(0.0, r - opt.tol), dz_hi) : 0;
       // No slot of the yaw row passes when its fastest does not (x - margin is monotone in x).
       const double top = dir_vmax[c.yaws + ip] - opt.margin;
       if (!(top > 0 && top > v_lb)) continue;
+      const double r_lo = std::max(0.0, r - opt.tol), r_hi = r + opt.tol;
       int64_t s = slot(c.id, c.iz, ip, 0, 0);
-      for (int64_t ig = 0; ig < ng; ++ig)
+      for (int64_t ig = 0; ig < ng; ++ig) {
         for (int64_t k = 0; k < K; ++k, ++s) {
           const double vm = h.vmax[s], vb = vm - opt.margin;
           if (!(vm > 0 && vb > 0 && vb > v_lb)) continue;
+          if (prefilter_zB && !may_be_slower(pitch_bands_[ig], vb, flight.gravity, r_lo, r_hi, dz_hi)) continue;
+          if (palm_skipped && into_palm(s, ip, ig)) {
+            ++*palm_skipped;
+            continue;
+          }
           // Fields written in place: a braced temporary is assembled on the stack by narrower
           // stores and copied by wider loads, which stall store forwarding (measured: the
           // hottest instructions of plan()).
           SlotQuery& q = out.emplace_back();
           q.slot = s, q.iz = c.iz, q.ig = ig, q.dist_lo = r - opt.tol, q.dist_hi = r + opt.tol, q.v_below = vb;
         }
+      }
     }
   }
 
@@ -300,11 +359,15 @@ struct ThrowQuery::Impl {
         if (z_B > top) return "too high: above " + format_double(top) + " m, the highest any release reaches";
         return "too far for vmax (no cell is fast enough)";
       }
+      if (res.palm_skipped > 0)
+        return "no BRT state matches a slot whose throw can leave the palm (" + std::to_string(res.palm_skipped) +
+               " slots throw into it)";
       return "no BRT state matches (the BRT does not cover this distance and drop)";
     }
     std::string s = std::to_string(res.n_candidates) + " candidates, none feasible:";
     for (int d = 0; d < kDrops; ++d)
       if (res.drops[d]) s += " " + std::string(drop_name(static_cast<Drop>(d))) + "=" + std::to_string(res.drops[d]);
+    if (res.palm_skipped > 0) s += " (and " + std::to_string(res.palm_skipped) + " slots throwing into the palm skipped)";
     return s;
   }
 
@@ -324,6 +387,7 @@ struct ThrowQuery::Impl {
     order.clear();
     size_t next = 0;
     bool any_bound = false;
+    int64_t* palm_skipped = palm_filter ? &res.palm_skipped : nullptr;
     std::vector<SlotQuery>& qs = qs_;
     qs.clear();
     if (opt.method == Method::expanded) {
@@ -332,25 +396,30 @@ struct ThrowQuery::Impl {
       shortest_flights(r_B, r_min_);
       dz_hi_.resize(static_cast<size_t>(nz));
       for (int64_t iz = 0; iz < nz; ++iz) dz_hi_[iz] = index.z_cell_window(iz, z_B).second;
-      for (size_t c = 0; c < cells.size(); ++c) {
-        const double r = r_min_[cells[c].id];
+      for (int64_t id = 0; id < nd; ++id) {
+        const double r = r_min_[id];
         if (!std::isfinite(r)) continue;
         // vmax - min_speed(r', dz) > margin <=> r'^2 < k^2 + 2 k dz with k = (vmax - margin)^2 / g
         // (squaring v^2 = g (hypot(r', dz) - dz)): most cells fail it, without a square root.
+        // With dz = w - z_B (w: the top of the cell's height window for a box at 0), both
+        // sides are linear in z_B: k + dz = bound_c - z_B, k^2 + 2k dz = bound_a - bound_b z_B.
         // Widened by 1e-9 so that rounding never drops a cell the exact test below keeps.
-        const double rr = std::max(0.0, r - opt.tol), dz = dz_hi_[cells[c].iz], k = cells[c].reach;
-        if (!(k + dz > 0) || !(rr * rr <= (k * k + 2 * k * dz) * (1 + 1e-9) + 1e-12)) continue;
-        const double b = cells[c].vmax - min_speed(flight.gravity, rr, dz);
-        if (!(b > opt.margin)) continue;
-        auto& e = order.emplace_back();  // in place, as in cell_queries
-        e.first = b, e.second = c;
+        const double rr = std::max(0.0, r - opt.tol), rr2 = rr * rr;
+        for (size_t c = id_cells_[id]; c < id_cells_[id + 1]; ++c) {
+          const CellBound& q = bounds_[c];
+          if (!(q.c > z_B) || !(rr2 <= (q.a - q.b * z_B) * (1 + 1e-9) + 1e-12)) continue;
+          const double b = cells[c].vmax - min_release_speed(flight.gravity, rr, dz_hi_[cells[c].iz]);
+          if (!(b > opt.margin)) continue;
+          auto& e = order.emplace_back();  // in place, as in cell_queries
+          e.first = b, e.second = c;
+        }
       }
       any_bound = !order.empty();
       // --all visits every cell: sort once. Otherwise a target visits a few of hundreds:
       // pick each by a linear scan (cheaper than building a heap of them all).
       if (opt.all) std::sort(order.begin(), order.end(), kHigherBoundFirst);
       if (opt.matcher != Matcher::indexed) {  // the report's matchers see every cell at once
-        for (auto& [b, c] : order) cell_queries(cells[c], r_B, qs);
+        for (auto& [b, c] : order) cell_queries(cells[c], r_B, qs, nullptr, palm_skipped);
         push(heap, match(opt.matcher, index, z_B, qs));
         next = order.size();
       }
@@ -371,7 +440,7 @@ struct ThrowQuery::Impl {
           std::swap(order[next], order[best]);
         }
         qs.clear();
-        cell_queries(cells[order[next++].second], r_B, qs, &z_B);
+        cell_queries(cells[order[next++].second], r_B, qs, &z_B, palm_skipped);
         const auto ms = match_best(index, z_B, qs);
         res.n_candidates += static_cast<int64_t>(ms.size());
         push(heap, ms);
@@ -404,7 +473,7 @@ struct ThrowQuery::Impl {
       const Aim aim = opt.method == Method::direct ? Aim::as_is : Aim::turn_joint1;
       const query::ConfigFacts known{tip(c.slot), config_cos_sin(c.slot)};
       if (!solver.solve(config(c.slot), local, h.grid.phi.value(c.ip), h.grid.gamma.value(c.ig), aim,
-                        0.5 * h.grid.gamma.step, t, &why, &known)) {
+                        pitch_slack(), t, &why, &known, opt.select == Select::speed)) {
         ++res.drops[static_cast<int>(why)];
         continue;
       }
@@ -418,6 +487,12 @@ struct ThrowQuery::Impl {
     }
     std::sort(solved.begin(), solved.end(), [&](const QueryThrow& a, const QueryThrow& b) { return better(a, b); });
     for (auto& t : solved) {
+      // Only --select speed ranks by the peak ratio: the others finish the joint velocity of
+      // the throws they keep, in order, here (ThrowSolver::solve, lowest_peak).
+      if (!solver.lower_peak(t)) {
+        ++res.drops[static_cast<int>(Drop::rotation_speed)];
+        continue;
+      }
       Eigen::Vector3d local = T;
       local.head<2>() -= t.base;
       std::string broken;

@@ -123,7 +123,8 @@ struct ThrowSolver::Impl {
   // dq. False when none. Most of these problems are infeasible: a small LP of the constraints
   // alone (9 rows, no peak variable) decides that first, and only a feasible one gets the
   // min-peak LP (9 + 2n rows).
-  bool boxed_dq(const Eigen::Vector3d& vel) {
+  // With lowest_peak = false, the feasibility LP's point itself is dq (every limit holds).
+  bool boxed_dq(const Eigen::Vector3d& vel, bool lowest_peak = true) {
     // The constraints (velocity rows, then the rotation box's upper and lower faces) go into
     // `feasible`; `box` copies them only for a feasible problem, most are not.
     const double b = lim.rotation_cap / std::sqrt(3.0);
@@ -145,6 +146,10 @@ struct ThrowSolver::Impl {
       next_proof = (next_proof + 1) % kProofs;
     }
     if (f.status != LpStatus::optimal) return false;
+    if (!lowest_peak) {
+      dq = feasible_lp.x().head(n);
+      return true;
+    }
     box.A.topLeftCorner(kConstraintRows, n) = feasible.A;
     box.b.head(kConstraintRows) = feasible.b;
     box.lower.head(n) = -bound;  // sized n + 1 at construction
@@ -256,7 +261,7 @@ bool ThrowSolver::release_speed(double r, double h, double gamma, double* v, dou
 }
 
 bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, double phi, double gamma, Aim aim,
-                        double pitch_slack, Throw& out, Drop* why, const ConfigFacts* known) {
+                        double pitch_slack, Throw& out, Drop* why, const ConfigFacts* known, bool lowest_peak) {
   Impl& m = *impl_;
   const int n = m.n;
   Eigen::VectorXd& q = m.q;
@@ -368,11 +373,13 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
       continue;
     }
     dq *= v / smax;
+    bool peak_lowest = true;
     if (std::isfinite(m.lim.rotation_cap) && (m.J.bottomRows<3>() * dq).norm() > m.lim.rotation_cap) {
-      if (!m.boxed_dq(vel)) {
+      if (!m.boxed_dq(vel, lowest_peak)) {
         last = Drop::rotation_speed;
         continue;
       }
+      peak_lowest = lowest_peak;
     }
     out.q = qr;
     out.dq = dq;
@@ -383,11 +390,25 @@ bool ThrowSolver::solve(const double* q_in, const Eigen::Vector3d& target, doubl
     out.max_speed = smax;
     out.margin = std::min(smax, m.lim.speed_cap) - v;
     out.peak_dq_ratio = (dq.array().abs() / m.lim.dq_max.array()).maxCoeff();
+    out.peak_lowest = peak_lowest;
     solved = true;
     break;
   }
   if (!solved) *why = last;
   return solved;
+}
+
+bool ThrowSolver::lower_peak(Throw& t) {
+  if (t.peak_lowest) return true;
+  Impl& m = *impl_;
+  Eigen::Vector3d p;
+  m.chain.jacobian(t.q.data(), p, m.J);
+  speed_bound_into(m.lim, t.q, m.bound);
+  if (!m.boxed_dq(t.velocity)) return false;
+  t.dq = m.dq;
+  t.peak_dq_ratio = (m.dq.array().abs() / m.lim.dq_max.array()).maxCoeff();
+  t.peak_lowest = true;
+  return true;
 }
 
 }  // namespace throwkit::query

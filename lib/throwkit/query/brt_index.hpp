@@ -47,6 +47,9 @@ class BrtIndex {
 
   //! States of pitch cell g, in row order.
   const std::vector<BrtEntry>& states(int64_t g) const { return states_[g]; }
+  //! Lowest and highest pitch atan2(v_z, v_r) [rad] of the states in pitch cell g (lo > hi
+  //! when it has none): a speed bound per slot needs the pitches a match can have.
+  std::pair<double, double> pitch_range(int64_t g) const { return pitch_range_[g]; }
   //! Whether a state of height dz belongs to height cell i for a box at height z_B.
   bool in_z_cell(double dz, int64_t i, double z_B) const;
   //! Widening of z_cell_window beyond the exact cell edges [m]: covers rounding of z_B + dz.
@@ -73,6 +76,7 @@ class BrtIndex {
   double w_ = 0, dz0_ = 0;
   int64_t nb_ = 1;
   std::vector<std::vector<BrtEntry>> states_, by_dist_;
+  std::vector<std::pair<double, double>> pitch_range_;
   std::vector<std::vector<int64_t>> offset_;
   std::vector<std::vector<double>> min_v_;
 };

@@ -41,7 +41,7 @@ struct QueryOptions {
   double margin = 0.1;          //!< a state matches when its speed < vmax - margin [m/s], >= 0
   Select select = Select::margin;
   bool all = false;             //!< every verified throw, not only the best
-  int64_t max_candidates = 0;   //!< candidates turned into throws per target; 0: 32 (every one with all)
+  int64_t max_candidates = 0;   //!< candidates turned into throws per target; 0: 64 (every one with all)
   bool raw = false;             //!< return the unrefined grid answers instead of exact throws
   double land_tol = 1e-3;       //!< a verified throw lands within this of the box [m]
 };
@@ -63,6 +63,7 @@ struct TargetResult {
   int64_t tried = 0;              //!< candidates turned into throws
   std::vector<QueryThrow> throws; //!< best first (one unless QueryOptions::all)
   std::array<int64_t, kDrops> drops{};  //!< candidates dropped, by reason
+  int64_t palm_skipped = 0;       //!< slots of the visited cells left out before matching: every throw they allow points into the palm
   std::string reason;             //!< why unreachable or invalid
 };
 

@@ -70,6 +70,9 @@ struct Throw {
   double max_speed = 0;         //!< fastest tip speed along the velocity's direction within the joint limits [m/s]
   double margin = 0;            //!< min(max_speed, speed cap) - speed [m/s]
   double peak_dq_ratio = 0;     //!< max_i |dq_i| / dq_max_i (the joint speed limits, not the stoppable bound)
+  //! false: dq holds every limit but its peak ratio may not be the lowest (a rotation-capped
+  //! throw solved with lowest_peak = false; ThrowSolver::lower_peak finishes it)
+  bool peak_lowest = true;
   double land_err = std::numeric_limits<double>::quiet_NaN();  //!< set by ThrowChecker [m]
 };
 
@@ -93,8 +96,17 @@ class ThrowSolver {
   //! pitch gamma [rad]. Small moves of the pitch (within +-pitch_slack) are tried when the
   //! exact pitch is infeasible. Returns false and sets *why when no throw exists. `known`, when
   //! given, holds facts of q the caller already has (same values, computed once).
+  //! The joint velocity is the one with the lowest peak ratio; with lowest_peak = false, a
+  //! throw whose first choice breaks the rotation cap gets any dq within every limit instead
+  //! (Throw::peak_lowest false; its margin is the same): the min-peak LP, the dearest step,
+  //! then runs only for the throws a caller keeps (lower_peak).
   bool solve(const double* q, const Eigen::Vector3d& target, double phi, double gamma, Aim aim,
-             double pitch_slack, Throw& out, Drop* why, const ConfigFacts* known = nullptr);
+             double pitch_slack, Throw& out, Drop* why, const ConfigFacts* known = nullptr,
+             bool lowest_peak = true);
+
+  //! Replaces a throw's dq by the lowest-peak one (nothing to do when t.peak_lowest). False,
+  //! with t unchanged, when that LP fails (t's dq still holds every limit).
+  bool lower_peak(Throw& t);
 
   //! Forget what earlier solves left behind (the LPs' warm-start bases, the infeasibility
   //! proofs). A caller that does this before each target gets throws that depend on that
