@@ -158,6 +158,31 @@ TEST(Kinematics, TwistedChainJacobianMatchesFiniteDifferences) {
   check_jacobian_fd(RobotModel::load(kTwisted, "world", "tip"), 4);
 }
 
+// pose_and_twist (KDL's velocity recursion) against pose() and J dq (the Jacobian, itself
+// checked against finite differences above).
+TEST(Kinematics, PoseAndTwistMatchPoseAndJacobian) {
+  for (const RobotModel& m : {load_panda(), load_fr3()}) {
+    Kinematics kin(m);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> speed(-2.5, 2.5);
+    Eigen::Matrix<double, 6, Eigen::Dynamic> J;
+    double worst_pose = 0, worst_twist = 0;
+    for (int n = 0; n < kConfigs; ++n) {
+      const Eigen::VectorXd q = random_q(m, rng);
+      Eigen::VectorXd dq(m.dof());
+      for (int i = 0; i < m.dof(); ++i) dq(i) = speed(rng);
+      Eigen::Isometry3d T;
+      Eigen::Matrix<double, 6, 1> twist;
+      kin.pose_and_twist(q, dq, T, twist);
+      kin.jacobian(q, J);
+      worst_pose = std::max(worst_pose, (T.matrix() - kin.pose(q).matrix()).cwiseAbs().maxCoeff());
+      worst_twist = std::max(worst_twist, (twist - J * dq).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LE(worst_pose, 1e-12);
+    EXPECT_LE(worst_twist, 1e-12);
+  }
+}
+
 TEST(Kinematics, PandaZeroPoseKnownPoint) {
   // At q = 0 the arm is a vertical stack with a 0.088 m offset at joint 7:
   // x = 0.0825 - 0.0825 + 0.088, z = 0.333 + 0.316 + 0.384 - 0.107 - 0.105 (tool points down).

@@ -130,9 +130,9 @@ std::vector<SlotMatch> match_vectorized(const BrtIndex& index, double z_B, const
 // distance window is found by bisection; only the two end buckets need the exact height test.
 // Buckets with no state slower than the slot needs are skipped; best_only also skips those
 // that cannot beat the best state found so far (their states are then not counted in pairs).
-std::vector<SlotMatch> match_indexed(const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries,
-                                     bool best_only) {
-  std::vector<SlotMatch> out;
+void match_indexed(const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries, bool best_only,
+                   std::vector<SlotMatch>& out) {
+  out.clear();
   int64_t iz = -1, b0 = 0, b1 = -1;  // the height window, kept while queries share a height cell
   double wlo = 0, whi = 0, inner_lo = 0, inner_hi = 0;
   for (const SlotQuery& q : queries) {
@@ -163,7 +163,6 @@ std::vector<SlotMatch> match_indexed(const BrtIndex& index, double z_B, const st
     }
     if (m.row >= 0) out.push_back(m);
   }
-  return out;
 }
 
 }  // namespace
@@ -175,11 +174,19 @@ std::vector<SlotMatch> match(Matcher m, const BrtIndex& index, double z_B, const
     case Matcher::vectorized: return match_vectorized(index, z_B, queries);
     case Matcher::indexed: break;
   }
-  return match_indexed(index, z_B, queries, false);
+  std::vector<SlotMatch> out;
+  match_indexed(index, z_B, queries, false, out);
+  return out;
 }
 
 std::vector<SlotMatch> match_best(const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries) {
-  return match_indexed(index, z_B, queries, true);
+  std::vector<SlotMatch> out;
+  match_indexed(index, z_B, queries, true, out);
+  return out;
+}
+
+void match_best(const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries, std::vector<SlotMatch>& out) {
+  match_indexed(index, z_B, queries, true, out);
 }
 
 }  // namespace throwkit::query

@@ -8,7 +8,7 @@
 namespace throwkit::query {
 
 ThrowChecker::ThrowChecker(const RobotModel& robot, const ThrowLimits& limits, const flight::Model& flight)
-    : kin_(robot), limits_(limits), flight_(flight), J_(6, robot.dof()) {}
+    : kin_(robot), limits_(limits), flight_(flight) {}
 
 double ThrowChecker::landing_error(const Throw& t, const Eigen::Vector3d& target, std::string* why) {
   auto fail = [&](const std::string& what) {
@@ -28,11 +28,12 @@ double ThrowChecker::landing_error(const Throw& t, const Eigen::Vector3d& target
       if (!(t.dq(i) * t.dq(i) <= 2 * limits_.ddq_max(i) * std::max(0.0, room) * (1 + kLimitRelSlack) + 1e-18))
         fail("joint " + std::to_string(i + 1) + " at " + format_double(t.dq(i)) + " rad/s cannot stop within its limits");
     }
-  const Eigen::Isometry3d pose = kin_.pose(t.q);
-  kin_.jacobian(t.q, J_);
+  Eigen::Isometry3d pose;
+  Eigen::Matrix<double, 6, 1> twist;
+  kin_.pose_and_twist(t.q, t.dq, pose, twist);
   const Eigen::Vector3d p = pose.translation();
-  const Eigen::Vector3d v = J_.topRows<3>() * t.dq;
-  const Eigen::Vector3d w = J_.bottomRows<3>() * t.dq;
+  const Eigen::Vector3d v = twist.head<3>();
+  const Eigen::Vector3d w = twist.tail<3>();
   if (!within_limit(v.norm(), limits_.speed_cap)) fail("tip speed " + format_double(v.norm()) + " m/s above the cap");
   if (!within_limit(w.norm(), limits_.rotation_cap))
     fail("tip rotation rate " + format_double(w.norm()) + " rad/s above the cap");

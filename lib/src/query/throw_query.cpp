@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
 
 #include "throwkit/core/error.hpp"
 #include "throwkit/core/format.hpp"
@@ -89,6 +88,9 @@ struct ThrowQuery::Impl {
   std::vector<double> r_min_, dz_hi_;    // per-target scratch: shortest flight per d, drop per z
   std::vector<std::pair<double, size_t>> order_;  // per-target scratch of plan()
   std::vector<SlotQuery> qs_;
+  std::vector<SlotMatch> matches_;  // per-target scratch of plan()
+  std::vector<Candidate> heap_;     // per-target scratch of plan(): see push()
+  std::vector<QueryThrow> solved_;  // per-target scratch of plan()
   std::unique_ptr<double[]> cos_sin_;  // per configuration row; see config_cos_sin()
   std::vector<unsigned char> cos_sin_ready_;
   std::unique_ptr<double[]> hand_z_;   // per configuration row; see hand_z()
@@ -288,10 +290,13 @@ struct ThrowQuery::Impl {
           }
   }
 
-  void push(std::priority_queue<Candidate, std::vector<Candidate>, WorseFirst>& heap, const std::vector<SlotMatch>& ms) const {
+  // Candidates as a binary heap (std::push_heap order: best on top) in a vector kept across
+  // targets, so that a target allocates nothing for it.
+  void push(std::vector<Candidate>& heap, const std::vector<SlotMatch>& ms) const {
     for (const auto& m : ms) {
       const auto [ip, ig] = direction(m.slot);
-      heap.push({h.vmax[m.slot] - m.v, m.slot, m.row, m.v, m.dist, ip, ig});
+      heap.push_back({h.vmax[m.slot] - m.v, m.slot, m.row, m.v, m.dist, ip, ig});
+      std::push_heap(heap.begin(), heap.end(), WorseFirst());
     }
   }
 
@@ -382,7 +387,8 @@ struct ThrowQuery::Impl {
     const Eigen::Vector2d box = T.head<2>() - axis;
     const double r_B = box.norm(), z_B = T.z();
     solver.forget();  // each target's throws depend on it alone (batch order, shards)
-    std::priority_queue<Candidate, std::vector<Candidate>, WorseFirst> heap;
+    std::vector<Candidate>& heap = heap_;
+    heap.clear();
     std::vector<std::pair<double, size_t>>& order = order_;  // (bound, cell) for the best-first search
     order.clear();
     size_t next = 0;
@@ -441,18 +447,20 @@ struct ThrowQuery::Impl {
         }
         qs.clear();
         cell_queries(cells[order[next++].second], r_B, qs, &z_B, palm_skipped);
-        const auto ms = match_best(index, z_B, qs);
-        res.n_candidates += static_cast<int64_t>(ms.size());
-        push(heap, ms);
+        match_best(index, z_B, qs, matches_);
+        res.n_candidates += static_cast<int64_t>(matches_.size());
+        push(heap, matches_);
       }
       if (heap.empty()) return false;
-      out = heap.top();
-      heap.pop();
+      std::pop_heap(heap.begin(), heap.end(), WorseFirst());
+      out = heap.back();
+      heap.pop_back();
       return true;
     };
 
     const int64_t budget = opt.max_candidates > 0 ? opt.max_candidates : (opt.all ? INT64_MAX : kDefaultCandidates);
-    std::vector<QueryThrow> solved;
+    std::vector<QueryThrow>& solved = solved_;
+    solved.clear();
     Candidate c;
     while (res.tried < budget && (opt.all || solved.size() < kEnoughSolved) && next_candidate(c)) {
       ++res.tried;

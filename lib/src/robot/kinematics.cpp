@@ -5,6 +5,7 @@
 #include <string>
 
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainfksolvervel_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/jacobian.hpp>
 #include <kdl/jntarray.hpp>
@@ -36,12 +37,16 @@ struct Kinematics::Impl {
   KDL::Chain chain;  // own copy: the solvers below keep a reference to it
   KDL::ChainFkSolverPos_recursive fk;
   KDL::ChainJntToJacSolver jac;
+  KDL::ChainFkSolverVel_recursive fk_vel;
   KDL::JntArray q;
+  KDL::JntArrayVel qv;
   KDL::Frame frame;
+  KDL::FrameVel frame_vel;
   KDL::Jacobian J;
 
   explicit Impl(const KDL::Chain& c)
-      : chain(c), fk(chain), jac(chain), q(chain.getNrOfJoints()), J(chain.getNrOfJoints()) {}
+      : chain(c), fk(chain), jac(chain), fk_vel(chain), q(chain.getNrOfJoints()), qv(chain.getNrOfJoints()),
+        J(chain.getNrOfJoints()) {}
 
   int dof() const { return static_cast<int>(chain.getNrOfJoints()); }
 
@@ -78,6 +83,20 @@ void Kinematics::jacobian(const Eigen::VectorXd& q, Eigen::Matrix<double, 6, Eig
   const int rc = k.jac.JntToJac(k.q, k.J);
   if (rc < 0) throw internal_error(std::string("Kinematics::jacobian: KDL failed: ") + k.jac.strError(rc));
   J = k.J.data;
+}
+
+void Kinematics::pose_and_twist(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, Eigen::Isometry3d& pose,
+                                Eigen::Matrix<double, 6, 1>& twist) {
+  Impl& k = *impl_;
+  check_size("Kinematics::pose_and_twist", q.size(), k.dof());
+  check_size("Kinematics::pose_and_twist (dq)", dq.size(), k.dof());
+  k.qv.q.data = q;
+  k.qv.qdot.data = dq;
+  const int rc = k.fk_vel.JntToCart(k.qv, k.frame_vel);
+  if (rc < 0) throw internal_error(std::string("Kinematics::pose_and_twist: KDL failed: ") + k.fk_vel.strError(rc));
+  pose = to_eigen(k.frame_vel.GetFrame());
+  const KDL::Twist t = k.frame_vel.GetTwist();
+  twist << t.vel.x(), t.vel.y(), t.vel.z(), t.rot.x(), t.rot.y(), t.rot.z();
 }
 
 }  // namespace throwkit

@@ -43,5 +43,7 @@ std::vector<SlotMatch> match(Matcher m, const BrtIndex& index, double z_B, const
 //! The indexed matcher when only each slot's best state matters (the online search): the same
 //! slot, row, v and dist as match(), but `pairs` counts only the states it looked at.
 std::vector<SlotMatch> match_best(const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries);
+//! The same into `out` (cleared first): a caller that keeps it allocates once, not per call.
+void match_best(const BrtIndex& index, double z_B, const std::vector<SlotQuery>& queries, std::vector<SlotMatch>& out);
 
 }  // namespace throwkit::query

@@ -1,5 +1,6 @@
-// Independent verification of a throw: the release tip pose and velocity from KDL's FK and
-// Jacobian (not the fast revolute chain the solver used), then the flight from there with the
+// Independent verification of a throw: the release tip pose and velocity from KDL's velocity
+// forward kinematics (pose and twist J dq in one pass; not the fast revolute chain the solver
+// used), then the flight from there with the
 // BRT's own flight model (closed form or RK4 with drag) down to the box height. A throw is
 // returned only when it lands within the tolerance of the box and keeps every limit.
 #pragma once
@@ -27,7 +28,6 @@ class ThrowChecker {
   Kinematics kin_;
   ThrowLimits limits_;
   flight::Model flight_;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> J_;
 };
 
 }  // namespace throwkit::query

@@ -28,6 +28,10 @@ class Kinematics {
   //! 6 x dof geometric Jacobian in the base frame: rows 0-2 linear velocity of the tip origin
   //! [m/s per rad/s], rows 3-5 angular velocity [rad/s per rad/s].
   void jacobian(const Eigen::VectorXd& q, Eigen::Matrix<double, 6, Eigen::Dynamic>& J);
+  //! Tip pose and twist (linear velocity of the tip origin, then angular velocity, base frame)
+  //! at joint velocity dq: J(q) dq, by KDL's velocity recursion in one pass over the chain.
+  void pose_and_twist(const Eigen::VectorXd& q, const Eigen::VectorXd& dq, Eigen::Isometry3d& pose,
+                      Eigen::Matrix<double, 6, 1>& twist);
 
  private:
   struct Impl;
