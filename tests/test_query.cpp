@@ -161,6 +161,11 @@ class QueryTest : public ::testing::Test {
     delete brt_;
     std::system(("rm -rf " + kDir).c_str());
   }
+  // A drag 0.1 BRT, made the first time a test needs it.
+  static const brt::BrtFile& drag_brt() {
+    static const brt::BrtFile drag = brt_file(0.1, "brt_drag.tkb");
+    return drag;
+  }
   static MappedHedgehog* fixed_;
   static MappedHedgehog* mobile_;
   static brt::BrtFile* brt_;
@@ -233,8 +238,7 @@ TEST_F(QueryTest, BestOnlyMatchFindsTheSameBestStates) {
 // and a drag BRT, and (gravity) close enough to it to prune.
 TEST_F(QueryTest, SlotSpeedBoundNeverPrunesAMatchingState) {
   const HedgehogView& h = fixed_->view;
-  const brt::BrtFile drag = brt_file(0.1, "brt_drag_bound.tkb");
-  for (const brt::BrtFile* b : {static_cast<const brt::BrtFile*>(brt_), &drag}) {
+  for (const brt::BrtFile* b : {static_cast<const brt::BrtFile*>(brt_), &drag_brt()}) {
     const query::BrtIndex index(b->states, b->rows, h.grid.z, h.grid.gamma, query::BrtBinning{});
     std::mt19937 rng(23);
     std::uniform_real_distribution<double> u(0, 1);
@@ -475,8 +479,7 @@ TEST_F(QueryTest, SolverGivenKnownFactsFindsTheSameThrows) {
 }
 
 TEST_F(QueryTest, DragThrowsLandWithin1mm) {
-  const brt::BrtFile drag = brt_file(0.1, "brt_drag.tkb");
-  auto q = make_query(*fixed_, drag, Method::expanded);
+  auto q = make_query(*fixed_, drag_brt(), Method::expanded);
   int reached = 0;
   for (const auto& t : random_targets(15, 8)) {
     const auto r = q.plan(t);
@@ -486,6 +489,23 @@ TEST_F(QueryTest, DragThrowsLandWithin1mm) {
     EXPECT_GT(own_landing_error(r.throws[0], t, 9.81, 0), 1e-4) << "drag made no difference";
   }
   EXPECT_GT(reached, 3);
+}
+
+// Boxes at 0.8-1.2 m, above most releases, where a flight's top may only just reach the box
+// height: the drag solver never hands the checker a throw that misses (its shooting once
+// closed on the range's jump where the flight stops reaching that height and returned it).
+TEST_F(QueryTest, DragSolverNeverHandsTheCheckerAMiss) {
+  auto q = make_query(*fixed_, drag_brt(), Method::expanded);
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> xy(-1.5, 1.5), z(0.8, 1.2);
+  int reached = 0;
+  for (int i = 0; i < 80; ++i) {
+    const Eigen::Vector3d t(xy(rng), xy(rng), z(rng));
+    const auto r = q.plan(t);
+    EXPECT_EQ(r.drops[static_cast<int>(query::Drop::verification)], 0) << t.transpose();
+    reached += r.status == query::Status::ok;
+  }
+  EXPECT_GT(reached, 10);
 }
 
 TEST_F(QueryTest, FarTargetsAreUnreachableAndBadTargetsInvalid) {

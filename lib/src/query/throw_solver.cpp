@@ -24,6 +24,7 @@ namespace {
 
 constexpr double kLimitSlack = 1e-12;     // [rad]: rounding of a turned joint at its limit
 constexpr double kShootTol = 1e-10;       // [m]: drag shooting stops when the range is this close
+constexpr double kShootAccept = 1e-6;     // [m]: a shot that ends farther than this from the box has not converged
 constexpr double kMaxShootSpeed = 100.0;  // [m/s]: no throw of an arm is faster
 
 bool within(double x, double lo, double hi) { return x >= lo - kLimitSlack && x <= hi + kLimitSlack; }
@@ -248,6 +249,13 @@ bool speed_to_land(const flight::Model& flight, double r, double h, double c, do
   range(mid, &at);
   if (!at.landed) {
     *why = Drop::geometry;
+    return false;
+  }
+  // The range jumps where the flight stops reaching the box height (its top just grazes it):
+  // the bracket then closes on that jump, not on the box. Such a throw would meet the box on
+  // the way up, as the gravity case's `ascending`; it is refused here, not by the checker.
+  if (!(std::fabs(at.state[0] - r) <= kShootAccept)) {
+    *why = Drop::ascending;
     return false;
   }
   *v = mid, *t = at.time, *v_land = std::hypot(at.state[2], at.state[3]);
