@@ -234,7 +234,7 @@ struct ThrowQuery::Impl {
       for (int64_t ig = 0; ig < ng; ++ig) {
         for (int64_t k = 0; k < K; ++k, ++s) {
           const double vm = h.vmax[s], vb = vm - opt.margin;
-          if (!(vm > 0 && vb > 0 && vb > v_lb)) continue;
+          if (!(vm > 0 && vb > 0 && vb > v_lb) || h.config_row[s] < 0) continue;  // no configuration: nothing to throw with
           if (prefilter_zB && !may_be_slower(pitch_bands_[ig], vb, flight.gravity, r_lo, r_hi, dz_hi)) continue;
           if (palm_skipped && into_palm(s, ip, ig)) {
             ++*palm_skipped;
