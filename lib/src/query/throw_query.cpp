@@ -60,7 +60,10 @@ struct Cell {
   int64_t id, iz;
   double vmax;  // largest vmax of the cell's slots
   size_t yaws;  // its yaw rows' largest vmax are dir_vmax[yaws .. yaws + np)
-  double reach;  // (vmax - margin)^2 / g: see the bound's prefilter in plan()
+  // The bound's squared prefilter in plan(), linear in the box height z_B: with k = (vmax -
+  // margin)^2 / g and w the top of the cell's height window for a box at 0, k + dz = bound_c -
+  // z_B and k^2 + 2 k dz = bound_a - bound_b z_B.
+  double bound_a, bound_b, bound_c;
 };
 
 }  // namespace
@@ -78,10 +81,6 @@ struct ThrowQuery::Impl {
   ThrowChecker checker;
   ThrowLimits lim;
   std::vector<Cell> cells;
-  struct CellBound {  // a cell's squared bound test, as plan() uses it
-    double a, b, c;   // k^2 + 2 k w, 2 k, k + w: k = Cell::reach, w = top of its height window at z_B = 0
-  };
-  std::vector<CellBound> bounds_;  // per cell
   std::vector<size_t> id_cells_;   // the cells of grid d id are [id_cells_[id], id_cells_[id + 1])
   std::vector<double> dir_vmax;  // per cell and yaw: the largest vmax over pitch and k
   std::vector<double> sin_phi, cos_phi;  // of the hedgehog's yaw axis
@@ -129,7 +128,10 @@ struct ThrowQuery::Impl {
       cos_hi_.push_back(std::cos(gam + slack)), sin_hi_.push_back(std::sin(gam + slack));
     }
     palm_filter = g.kind == HedgehogKind::fixed && !o.raw && 2 * slack < M_PI;
-    for (int64_t ig = 0; ig < ng; ++ig) pitch_bands_.push_back(PitchBand::of(index.pitch_range(ig).first, index.pitch_range(ig).second));
+    for (int64_t ig = 0; ig < ng; ++ig) {
+      const auto [lo, hi] = index.pitch_range(ig);
+      pitch_bands_.push_back(PitchBand::of(lo, hi));
+    }
     for (int64_t id = 0; id < nd; ++id) {
       id_cells_.push_back(cells.size());
       for (int64_t iz = 0; iz < nz; ++iz) {
@@ -138,8 +140,7 @@ struct ThrowQuery::Impl {
         if (best > 0) {
           const double a = std::max(0.0, best - o.margin);
           const double k = a * a / flight.gravity, w = index.z_cell_window(iz, 0.0).second;
-          cells.push_back({id, iz, best, dir_vmax.size(), k});
-          bounds_.push_back({k * k + 2 * k * w, 2 * k, k + w});
+          cells.push_back({id, iz, best, dir_vmax.size(), k * k + 2 * k * w, 2 * k, k + w});
           for (int64_t ip = 0; ip < np; ++ip)
             dir_vmax.push_back(*std::max_element(h.vmax + slot(id, iz, ip, 0, 0), h.vmax + slot(id, iz, ip, 0, 0) + ng * K));
           if (g.kind == HedgehogKind::fixed) d_min = std::min(d_min, g.d.value(id));
@@ -225,11 +226,11 @@ struct ThrowQuery::Impl {
     for (int64_t ip = 0; ip < np; ++ip) {
       const double r = flight_distance(r_B, d, sin_phi[ip], cos_phi[ip]);
       if (!std::isfinite(r)) continue;
-      const double v_lb = prefilter_zB ? min_release_speed(flight.gravity, std::max(0.0, r - opt.tol), dz_hi) : 0;
+      const double r_lo = std::max(0.0, r - opt.tol), r_hi = r + opt.tol;
+      const double v_lb = prefilter_zB ? min_release_speed(flight.gravity, r_lo, dz_hi) : 0;
       // No slot of the yaw row passes when its fastest does not (x - margin is monotone in x).
       const double top = dir_vmax[c.yaws + ip] - opt.margin;
       if (!(top > 0 && top > v_lb)) continue;
-      const double r_lo = std::max(0.0, r - opt.tol), r_hi = r + opt.tol;
       int64_t s = slot(c.id, c.iz, ip, 0, 0);
       for (int64_t ig = 0; ig < ng; ++ig) {
         for (int64_t k = 0; k < K; ++k, ++s) {
@@ -405,16 +406,15 @@ struct ThrowQuery::Impl {
       for (int64_t id = 0; id < nd; ++id) {
         const double r = r_min_[id];
         if (!std::isfinite(r)) continue;
-        // vmax - min_speed(r', dz) > margin <=> r'^2 < k^2 + 2 k dz with k = (vmax - margin)^2 / g
-        // (squaring v^2 = g (hypot(r', dz) - dz)): most cells fail it, without a square root.
-        // With dz = w - z_B (w: the top of the cell's height window for a box at 0), both
-        // sides are linear in z_B: k + dz = bound_c - z_B, k^2 + 2k dz = bound_a - bound_b z_B.
-        // Widened by 1e-9 so that rounding never drops a cell the exact test below keeps.
+        // vmax - min_release_speed(r', dz) > margin <=> r'^2 < k^2 + 2 k dz with k = (vmax -
+        // margin)^2 / g (squaring v^2 = g (hypot(r', dz) - dz)): most cells fail it, without a
+        // square root; both sides are linear in z_B (Cell::bound_a, _b, _c). Widened by 1e-9 so
+        // that rounding never drops a cell the exact test below keeps.
         const double rr = std::max(0.0, r - opt.tol), rr2 = rr * rr;
         for (size_t c = id_cells_[id]; c < id_cells_[id + 1]; ++c) {
-          const CellBound& q = bounds_[c];
-          if (!(q.c > z_B) || !(rr2 <= (q.a - q.b * z_B) * (1 + 1e-9) + 1e-12)) continue;
-          const double b = cells[c].vmax - min_release_speed(flight.gravity, rr, dz_hi_[cells[c].iz]);
+          const Cell& q = cells[c];
+          if (!(q.bound_c > z_B) || !(rr2 <= (q.bound_a - q.bound_b * z_B) * (1 + 1e-9) + 1e-12)) continue;
+          const double b = q.vmax - min_release_speed(flight.gravity, rr, dz_hi_[q.iz]);
           if (!(b > opt.margin)) continue;
           auto& e = order.emplace_back();  // in place, as in cell_queries
           e.first = b, e.second = c;
