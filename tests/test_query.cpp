@@ -508,6 +508,31 @@ TEST_F(QueryTest, DragSolverNeverHandsTheCheckerAMiss) {
   EXPECT_GT(reached, 10);
 }
 
+// A slot with a speed but no configuration (a file the reader accepts: -1 is "empty") is never
+// thrown from: planning reads no configuration row -1 (ASan in CI would see it) and every throw
+// comes from a slot that has one.
+TEST_F(QueryTest, SlotsWithoutAConfigurationAreNeverUsed) {
+  HedgehogView v = fixed_->view;
+  std::vector<int32_t> rows(v.config_row, v.config_row + v.slots);
+  int64_t emptied = 0;
+  for (int64_t s = 0; s < v.slots; s += 2)
+    if (v.vmax[s] > 0 && rows[s] >= 0) rows[s] = -1, ++emptied;
+  v.config_row = rows.data();
+  query::ThrowQuery q(v, *brt_, panda().robot, capped_limits(), query::QueryOptions());
+  int reached = 0;
+  for (const auto& t : random_targets(40, 37)) {
+    const auto r = q.plan(t);
+    if (r.status != query::Status::ok) continue;
+    ++reached;
+    for (const auto& th : r.throws) {
+      EXPECT_GE(rows[th.slot], 0) << "slot " << th.slot;
+      EXPECT_LE(own_landing_error(th, t, 9.81, 0), 1e-3);
+    }
+  }
+  EXPECT_GT(emptied, 100);
+  EXPECT_GT(reached, 5);
+}
+
 TEST_F(QueryTest, FarTargetsAreUnreachableAndBadTargetsInvalid) {
   auto q = make_query(*fixed_, *brt_, Method::expanded);
   for (const Eigen::Vector3d& t : {Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(0, -10, 0.2), Eigen::Vector3d(7, 7, -1)}) {
