@@ -32,6 +32,7 @@ add_library(throwkit SHARED
   src/robot/robot.cpp
   src/robot/robot_provenance.cpp
   src/robot/share_dir.cpp
+  src/robot/tip_motion.cpp
   # lp
   src/lp/farkas.cpp
   src/lp/lp_simplex.cpp
@@ -70,6 +71,7 @@ add_library(throwkit SHARED
   src/flip/flipset.cpp
   src/flip/flipset_schema.cpp
   # trajectory
+  src/trajectory/cartesian_certificate.cpp
   src/trajectory/hand_roll.cpp
   src/trajectory/jerk_profile.cpp
   src/trajectory/throw_trajectory.cpp

@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include "throwkit/robot/kinematics.hpp"
+#include "throwkit/robot/tip_motion.hpp"
 #include "throwkit/trajectory/hand_roll.hpp"
 #include "throwkit/trajectory/trajectory_csv.hpp"
 #include "throwkit/trajectory/trajectory_file.hpp"
@@ -294,6 +295,88 @@ TEST(Trajectory, RandomReleasesCartesianLimits) {
               1e3 * push_time);
   std::printf("Cartesian: %d planned, %d time-scaled (median approach scale %.3f)\n", planned, slowed,
               scales.empty() ? 1.0 : (std::sort(scales.begin(), scales.end()), scales[scales.size() / 2]));
+}
+
+// motion_bounds against the pieces sampled densely: never below, and reached (exact maxima).
+TEST(JerkProfile, MotionBoundsAreTheMaximaOverAnyInterval) {
+  const Planner planner(arm().chain, arm().lim, PlanOptions{});
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> U(0, 1);
+  int checked = 0;
+  for (const Release& r : random_releases(10, 21)) {
+    ThrowTrajectory tr;
+    try {
+      tr = planner.plan(ready(), r.q, r.dq * 0.5);
+    } catch (const Error&) {
+      continue;
+    }
+    for (int k = 0; k < 50; ++k) {
+      const double ta = tr.t_end * U(rng), tb = std::min(tr.t_end + 0.01, ta + 0.2 * U(rng));
+      for (int i = 0; i < tr.dof(); ++i) {
+        std::size_t cur = static_cast<std::size_t>(k) % 3;  // any start of the cursor is valid
+        const MotionBounds b = motion_bounds(tr.joints[i], ta, tb, cur);
+        double v = 0, a = 0;
+        for (int m = 0; m <= 400; ++m) {
+          const ArmState x = tr.at(ta + (tb - ta) * m / 400.0);
+          v = std::max(v, std::abs(x.dq[i]));
+          a = std::max(a, std::abs(x.ddq[i]));
+        }
+        ASSERT_LE(v, b.dq * (1 + 1e-12) + 1e-12);
+        ASSERT_LE(a, b.ddq * (1 + 1e-12) + 1e-12);
+        EXPECT_GE(v, b.dq * (1 - 1e-3) - 1e-9);  // dense sampling comes within 0.1 % of an exact maximum
+        EXPECT_GE(a, b.ddq * (1 - 2e-2) - 1e-9);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+// The Cartesian proof: the exact tip motion sampled every 20 us (speed, acceleration; jerk by a
+// central difference of the exact acceleration) never exceeds the proved bounds (tr.peaks) nor
+// the limits, along whole trajectories planned with every limit.
+TEST(Trajectory, ProvedCartesianBoundsHoldBetweenNodes) {
+  const Planner planner(arm().chain, arm().lim, PlanOptions{});
+  const TipMotionModel tip(arm().chain);
+  const ArmLimits& L = arm().lim;
+  int planned = 0;
+  double closest = 0;  // largest sampled value / its limit: the proof is not far from the motion
+  for (const Release& r0 : random_releases(12, 31)) {
+    ThrowTrajectory tr;
+    try {
+      tr = planner.plan(ready(), r0.q, r0.dq * 0.5);
+    } catch (const Error&) {
+      continue;
+    }
+    ++planned;
+    const auto motion = [&](double t) {
+      const ArmState x = tr.at(t);
+      return tip.at(x.q.data(), x.dq.data(), x.ddq.data());
+    };
+    const double h = 1e-7;
+    for (double t = h; t < tr.t_end - h; t += 2e-5) {
+      const TipMotion m = motion(t), mp = motion(t + h), mm = motion(t - h);
+      const double v = m.v.norm(), w = m.w.norm(), a = m.a.norm(), dw = m.dw.norm();
+      const double j = ((mp.a - mm.a) / (2 * h)).norm(), ddw = ((mp.dw - mm.dw) / (2 * h)).norm();
+      const double tol = 1 + 1e-9;
+      ASSERT_LE(v, tr.peaks.v * tol) << t;
+      ASSERT_LE(w, tr.peaks.w * tol) << t;
+      ASSERT_LE(a, tr.peaks.a * tol) << t;
+      ASSERT_LE(dw, tr.peaks.dw * tol) << t;
+      ASSERT_LE(j, tr.peaks.j * 1.001) << t;  // finite-difference error near jerk jumps
+      ASSERT_LE(ddw, tr.peaks.ddw * 1.001) << t;
+      ASSERT_LE(v, L.cart_v * tol);
+      ASSERT_LE(w, L.rot_v * tol);
+      ASSERT_LE(a, L.cart_a * tol);
+      ASSERT_LE(dw, L.rot_a * tol);
+      ASSERT_LE(j, L.cart_j * 1.001);
+      ASSERT_LE(ddw, L.rot_j * 1.001);
+      closest = std::max({closest, v / L.cart_v, w / L.rot_v, a / L.cart_a, dw / L.rot_a});
+    }
+  }
+  EXPECT_GE(planned, 6);
+  std::printf("largest sampled speed or acceleration / limit: %.4f over %d trajectories\n", closest, planned);
+  EXPECT_GT(closest, 0.98);  // the time-scaling stops near a binding limit, not far below it
 }
 
 TEST(Trajectory, ReleaseDelayAndTimeGrid) {

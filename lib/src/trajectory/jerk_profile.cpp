@@ -153,4 +153,52 @@ PieceExtrema piece_extrema(const std::vector<Piece>& pieces) {
   return e;
 }
 
+JointState state_at(const std::vector<Piece>& ps, double t, std::size_t& cur) {
+  if (ps.empty()) return {};
+  if (t <= ps.front().t0) return {ps.front().q, ps.front().dq, ps.front().ddq};
+  cur = std::min(cur, ps.size() - 1);
+  while (cur + 1 < ps.size() && ps[cur + 1].t0 <= t) ++cur;
+  while (cur > 0 && ps[cur].t0 > t) --cur;
+  const Piece& p = ps[cur];
+  const double s = t - p.t0;
+  if (cur + 1 == ps.size() && s >= p.dt) return {eval_piece(p, p.dt).q, 0, 0};  // at rest after the last piece
+  return eval_piece(p, std::min(s, p.dt));
+}
+
+MotionBounds motion_bounds(const std::vector<Piece>& ps, double ta, double tb, std::size_t& cur) {
+  MotionBounds b;
+  if (ps.empty()) return b;
+  if (ta < ps.front().t0) {  // holding the first piece's start state
+    b.dq = std::abs(ps.front().dq);
+    b.ddq = std::abs(ps.front().ddq);
+  }
+  cur = std::min(cur, ps.size() - 1);
+  while (cur + 1 < ps.size() && ps[cur + 1].t0 <= ta) ++cur;  // the piece holding ta
+  while (cur > 0 && ps[cur].t0 > ta) --cur;
+  for (std::size_t k = cur; k < ps.size() && ps[k].t0 < tb; ++k) {
+    const Piece& p = ps[k];
+    const double s0 = std::max(0.0, ta - p.t0), s1 = std::min(p.dt, tb - p.t0);
+    if (s1 < s0) continue;  // ends before ta
+    const auto visit = [&](double s) {
+      const JointState x = eval_piece(p, s);
+      b.dq = std::max(b.dq, std::abs(x.dq));
+      b.ddq = std::max(b.ddq, std::abs(x.ddq));
+    };
+    visit(s0);
+    visit(s1);
+    if (p.jerk != 0) {
+      const double sv = -p.ddq / p.jerk;  // velocity extremum
+      if (sv > s0 && sv < s1) visit(sv);
+    }
+    if (p.t0 > ta && (b.inner_cut < 0 || std::abs(p.t0 - (ta + tb) / 2) < std::abs(b.inner_cut - (ta + tb) / 2)))
+      b.inner_cut = p.t0;
+    if (s1 > s0) {
+      b.jerk = std::max(b.jerk, std::abs(p.jerk));
+      b.jerk_value = p.jerk;
+      ++b.pieces;
+    }
+  }
+  return b;  // after the last piece: at rest, nothing to add
+}
+
 }  // namespace throwkit::trajectory

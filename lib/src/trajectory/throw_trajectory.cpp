@@ -24,21 +24,6 @@ std::string num(double v) {
 }
 std::string jname(const char* what, int i) { return std::string(what) + std::to_string(i + 1); }
 
-// State of one joint at time t, with a cursor that only moves forward for sequential sampling.
-JointState joint_at(const std::vector<Piece>& ps, double t, std::size_t& cur) {
-  if (ps.empty()) return {};
-  if (t <= ps.front().t0) return {ps.front().q, ps.front().dq, ps.front().ddq};
-  while (cur + 1 < ps.size() && ps[cur + 1].t0 <= t) ++cur;
-  while (cur > 0 && ps[cur].t0 > t) --cur;
-  const Piece& p = ps[cur];
-  const double s = t - p.t0;
-  if (cur + 1 == ps.size() && s >= p.dt) {
-    JointState e = eval_piece(p, p.dt);
-    return {e.q, 0, 0};  // at rest after the last piece
-  }
-  return eval_piece(p, std::min(s, p.dt));
-}
-
 Error no_solution(const std::string& m) { return Error(Exit::no_solution, m); }
 
 // A Cartesian quantity over its limit by no more than the shared slack still holds: a release
@@ -93,7 +78,7 @@ ArmState ThrowTrajectory::at(double t) const {
     // last piece with t0 <= t
     auto it = std::upper_bound(ps.begin(), ps.end(), t, [](double x, const Piece& p) { return x < p.t0; });
     std::size_t cur = it == ps.begin() ? 0 : static_cast<std::size_t>(it - ps.begin() - 1);
-    const JointState x = joint_at(ps, t, cur);
+    const JointState x = state_at(ps, t, cur);
     s.q[i] = x.q;
     s.dq[i] = x.dq;
     s.ddq[i] = x.ddq;
@@ -102,7 +87,7 @@ ArmState ThrowTrajectory::at(double t) const {
 }
 
 Planner::Planner(const RevoluteChain& chain, ArmLimits limits, PlanOptions options)
-    : chain_(chain), lim_(std::move(limits)), opt_(options) {
+    : chain_(chain), tip_(chain), lim_(std::move(limits)), opt_(options) {
   const int n = chain_.dof();
   if (lim_.q_min.size() != n || lim_.q_max.size() != n || lim_.dq_max.size() != n ||
       lim_.ddq_max.size() != n || lim_.dddq_max.size() != n)
@@ -132,7 +117,7 @@ CartesianPeaks Planner::cartesian_peaks(const ThrowTrajectory& tr, double t0, do
   Eigen::Matrix<double, 6, 1> tw[3];
   const auto twist = [&](double t) {
     for (int i = 0; i < n; ++i) {
-      const JointState x = joint_at(tr.joints[i], t, cur[i]);
+      const JointState x = state_at(tr.joints[i], t, cur[i]);
       q[i] = x.q;
       dq[i] = x.dq;
     }
@@ -363,7 +348,7 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
       throw ValueError("dq_release", "release joint velocity " + jname("dq", i) + " = " + num(dq_r[i]) +
                         " rad/s exceeds its limit " + num(lim_.dq_max[i]) + " rad/s");
   }
-  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, n), Jp(6, n), Jm(6, n);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, n);
   Eigen::Vector3d p;
   chain_.jacobian(q_r.data(), p, J);
   const Eigen::Matrix<double, 6, 1> tw = J * dq_r;
@@ -383,60 +368,56 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
   CartesianPeaks peaks_app, peaks_brk;
   const double joint_only = tr.approach_joint_only;
   if (opt_.cartesian) {
-    // Time-scale the phase whose samples break a limit: the largest scale s in (0, 1] that passes,
-    // to 0.2 % of s. First guess from the worst ratio r of order p (speed 1, acceleration 2, jerk
-    // 3): a pure time-scaling by 1/s would divide it by s^p. Then a bracket and bisection.
-    // The search samples at 4 times the step; the scale found is then verified at the step and
-    // lowered by 0.5 % until it passes there too.
-    const auto phase = [&](const ThrowTrajectory& t, bool approach, double step) {
-      return approach ? cartesian_peaks(t, 0, t.t_release, true, step)
-                      : cartesian_peaks(t, t.t_release, t.t_end, true, step);
+    // Time-scale the phase whose proof fails: the largest scale s in (0, 1] that passes, to 0.2 %
+    // of s. A pure time-scaling by 1/s would divide a quantity of derivative order p (speed 1,
+    // acceleration 2, jerk 3) by s^p; the release velocity is not scaled, so the next trial is
+    // s (0.999 / r)^(1/p) from the worst ratio r, kept inside the bracket of passing and failing
+    // scales (bisection when it falls outside), until a passing scale is within 0.2 %.
+    const auto phase = [&](const ThrowTrajectory& t, bool approach) {
+      return approach ? certified_peaks(t, 0, t.t_release) : certified_peaks(t, t.t_release, t.t_end);
     };
-    const double coarse = 4 * opt_.cart_step;
     double sa = 1, sb = 1;
     for (const bool approach : {true, false}) {
-      CartesianPeaks& kept = approach ? peaks_app : peaks_brk;  // the passing fine-step scan
-      kept = phase(tr, approach, opt_.cart_step);
-      if (kept.worst_ratio <= kRatioMax) continue;
-      const CartesianPeaks first = phase(tr, approach, coarse);
-      const auto ok_at = [&](double s, double step) {
-        return phase(build(lim_, opt_, start, q_r, dq_r, approach ? s : sa, approach ? sb : s), approach, step)
-                   .worst_ratio <= kRatioMax;
-      };
-      const auto ok = [&](double s) { return ok_at(s, coarse); };
-      double hi = 1, lo = std::min(0.999, std::pow(std::max(first.worst_ratio, 1.0), -1.0 / first.worst_order));
-      bool found = false;
-      for (int k = 0; k < 40 && !found && lo > 1.0 / 64; ++k) {
-        found = ok(lo);
-        if (!found) {
-          hi = lo;
-          lo *= 0.9;
+      CartesianPeaks& kept = approach ? peaks_app : peaks_brk;  // the passing proof
+      CartesianPeaks last = phase(tr, approach);
+      if (last.worst_ratio <= kRatioMax) {
+        kept = last;
+        continue;
+      }
+      double lo = 0, hi = 1, s = 1;  // lo passes (0: none yet), hi fails
+      double s_prev = 0, r_prev = 0;  // the trial before, for the secant
+      int order_prev = 0;
+      ThrowTrajectory best;
+      for (int k = 0; k < 60; ++k) {
+        // the ratio falls more slowly than s^p (the release velocity keeps its value): once two
+        // trials bound the same order, use the power the two show (secant in log-log)
+        double power = last.worst_order;
+        if (order_prev == last.worst_order && s_prev > 0 && r_prev != last.worst_ratio)
+          power = std::clamp(std::log(r_prev / last.worst_ratio) / std::log(s_prev / s), 0.1, power);
+        double next = s * std::pow(0.998 / std::max(last.worst_ratio, 1e-3), 1.0 / power);
+        next = std::max(next, s / 4);  // a joint at a scale of its own may keep the ratio up
+        if (!(next > lo && next < hi)) next = lo > 0 ? (lo + hi) / 2 : hi / 2;
+        if (s <= 1.0 / 64) break;
+        next = std::max(next, 1.0 / 64);
+        s_prev = s, r_prev = last.worst_ratio, order_prev = last.worst_order;
+        s = next;
+        ThrowTrajectory trial = build(lim_, opt_, start, q_r, dq_r, approach ? s : sa, approach ? sb : s);
+        last = phase(trial, approach);
+        if (last.worst_ratio <= kRatioMax) {
+          lo = s;
+          kept = last;
+          best = std::move(trial);
+          if (last.worst_ratio >= 1 - 5e-3 * last.worst_order) break;  // within 0.5 % of the scale that binds
+        } else {
+          hi = s;
         }
+        if (lo > 0 && hi - lo <= 5e-3 * hi) break;
       }
-      // the guess passed: step up until a scale fails (the scale 1 is known to fail)
-      for (int k = 0; found && k < 40 && hi == 1; ++k) {
-        const double up = lo / 0.95;
-        if (up >= 1) break;
-        (ok(up) ? lo : hi) = up;
-      }
-      if (!found)
+      if (lo == 0)
         throw no_solution(std::string("the tip's Cartesian limits cannot be met during the ") +
                           (approach ? "approach" : "braking") + " even slowed down 64 times");
-      while (hi - lo > 2e-3 * hi) {
-        const double mid = (lo + hi) / 2;
-        (ok(mid) ? lo : hi) = mid;
-      }
-      const auto ok_fine = [&](double s) {
-        kept = phase(build(lim_, opt_, start, q_r, dq_r, approach ? s : sa, approach ? sb : s), approach,
-                     opt_.cart_step);
-        return kept.worst_ratio <= kRatioMax;
-      };
-      for (int k = 0; !ok_fine(lo); ++k, lo *= 0.995)
-        if (k == 200 || lo < 1.0 / 64)
-          throw no_solution(std::string("the tip's Cartesian limits cannot be met during the ") +
-                            (approach ? "approach" : "braking") + " even slowed down 64 times");
       (approach ? sa : sb) = lo;
-      tr = build(lim_, opt_, start, q_r, dq_r, sa, sb);
+      tr = std::move(best);
     }
   }
   tr.approach_bound = bound;
@@ -455,24 +436,17 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
   tr.peaks.ddw = std::max(pa.ddw, pb.ddw);
   }
 
-  // Release condition: tip acceleration along the release velocity, a = J ddq + dJ/dt dq, at and
-  // after release (5 ms, 0.25 ms step); dJ/dt dq by a central difference of J along dq.
+  // Release condition: tip acceleration along the release velocity, a = J ddq + dJ/dt dq (exact,
+  // TipMotionModel), at and after release (5 ms, 0.25 ms step).
   const double vn = tw.head<3>().norm();
   tr.release_push = -std::numeric_limits<double>::infinity();
   tr.release_push_time = 0;
   if (vn > 0) {
     const Eigen::Vector3d u = tw.head<3>() / vn;
-    constexpr double eps = 1e-6;
     for (int k = 0; k <= 20; ++k) {
       const double t = tr.t_release + 2.5e-4 * k;
       const ArmState s = tr.at(t);
-      const Eigen::VectorXd qp = s.q + eps * s.dq, qm = s.q - eps * s.dq;
-      chain_.jacobian(s.q.data(), p, J);
-      chain_.jacobian(qp.data(), p, Jp);
-      chain_.jacobian(qm.data(), p, Jm);
-      const Eigen::Vector3d a =
-          J.topRows<3>() * s.ddq + (Jp.topRows<3>() - Jm.topRows<3>()) * s.dq / (2 * eps);
-      const double along = a.dot(u);
+      const double along = tip_.at(s.q.data(), s.dq.data(), s.ddq.data()).a.dot(u);
       tr.release_push = std::max(tr.release_push, along);
       if (along > 0) tr.release_push_time = 2.5e-4 * k;
     }

@@ -3,6 +3,7 @@
 // velocity) with its time-optimal member, and the acceleration-limited (jerk-free) lower bound.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 namespace throwkit::trajectory {
@@ -67,5 +68,21 @@ struct PieceExtrema {
   double q_min = 0, q_max = 0, dq_abs = 0, ddq_abs = 0, jerk_abs = 0;
 };
 PieceExtrema piece_extrema(const std::vector<Piece>& pieces);
+
+//! State of one joint at time t: before the first piece its start state, after the last at rest
+//! at its end position. `cursor` makes calls in increasing time cheap; any start is valid.
+JointState state_at(const std::vector<Piece>& pieces, double t, std::size_t& cursor);
+
+//! Upper bounds of |velocity|, |acceleration| and |jerk| of one joint over [ta, tb] (exact maxima
+//! of the pieces overlapping it, clipped to it; before the first piece the joint holds its start
+//! state, after the last it is at rest). `cursor` speeds up calls in increasing time; any start is
+//! valid.
+struct MotionBounds {
+  double dq = 0, ddq = 0, jerk = 0;
+  int pieces = 0;          //!< pieces overlapping (ta, tb) with a positive length
+  double jerk_value = 0;   //!< the (signed) jerk there when pieces <= 1
+  double inner_cut = -1;   //!< a piece boundary inside (ta, tb), the nearest to its middle (-1: none)
+};
+MotionBounds motion_bounds(const std::vector<Piece>& pieces, double ta, double tb, std::size_t& cursor);
 
 }  // namespace throwkit::trajectory

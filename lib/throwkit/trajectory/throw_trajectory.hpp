@@ -12,6 +12,7 @@
 
 #include "throwkit/robot/revolute_chain.hpp"
 #include "throwkit/robot/robot.hpp"
+#include "throwkit/robot/tip_motion.hpp"
 #include "throwkit/trajectory/jerk_profile.hpp"
 
 namespace throwkit::trajectory {
@@ -30,7 +31,9 @@ struct ArmLimits {
 //! Planner settings.
 struct PlanOptions {
   bool cartesian = true;        //!< enforce the tip's Cartesian limits (else only report peaks)
-  double cart_step = 2.5e-4;    //!< Cartesian check step [s] (see docs/trajectory.md)
+  double cart_step = 2.5e-4;    //!< step of the sampled Cartesian peaks (report only) [s]
+  double cert_step = 0.064;     //!< first node spacing of the Cartesian proof [s] (docs/trajectory.md)
+  double cert_min_step = 1.0 / 32768;  //!< narrowest interval the proof halves down to [s]
   double release_delay = 0;     //!< gripper open command this long before release [s], >= 0
   double time_grid = 0;         //!< when > 0, pad the start with rest so t_release is a multiple [s]
   bool report_peaks = true;     //!< sample the Cartesian peaks for the report even when not enforced
@@ -89,11 +92,17 @@ class Planner {
   //! the planner's step [s].
   CartesianPeaks cartesian_peaks(const ThrowTrajectory& tr, double t0, double t1, bool stop_at_violation = false,
                                  double step = 0) const;
+  //! Proven upper bounds of the tip's Cartesian quantities over [t0, t1] at every instant
+  //! (exact twist and its derivative at adaptive nodes, the jerk bounded from the joint pieces);
+  //! worst_ratio > 1 when a limit is broken or cannot be proved; with stop_at_violation the scan
+  //! ends at the first such interval.
+  CartesianPeaks certified_peaks(const ThrowTrajectory& tr, double t0, double t1, bool stop_at_violation = false) const;
   const ArmLimits& limits() const { return lim_; }
   const PlanOptions& options() const { return opt_; }
 
  private:
   RevoluteChain chain_;
+  TipMotionModel tip_;
   ArmLimits lim_;
   PlanOptions opt_;
 };

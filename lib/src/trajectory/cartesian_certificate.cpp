@@ -1,0 +1,165 @@
+// Proof that the tip's Cartesian speed, acceleration and jerk stay within their limits over a
+// time span of a trajectory, at every instant. At nodes the twist V and its derivative A = V'
+// are exact (TipMotionModel::at); over the interval between two nodes the joints' speeds,
+// accelerations and jerks are bounded exactly from their pieces, which bounds the tip's jerk
+// (TipMotionModel::derivative_bounds, JB). Where that bound is too loose, an interval is first
+// cut at the joints' piece boundaries inside it, so that on each part the joint jerks x are
+// constant: the tip's jerk is then exact at both nodes (j_a, j_b) and Lipschitz in between with
+// the snap bound S: JB = (|j_a| + |j_b| + S H) / 2. Then on [t_a, t_b], H = t_b - t_a:
+//   jerk          <= JB
+//   acceleration  <= (|A_a| + |A_b| + JB H) / 2          (|A| is JB-Lipschitz from both ends)
+//   speed         <= max(|V_a|, |V_b|, |V_a + A_a H/2| + JB H^2/8, |V_b - A_b H/2| + JB H^2/8)
+// (each half of the interval from its nearer node by Taylor's theorem; |V_a + A_a s| + JB s^2/2
+// is convex in s, so its maximum over [0, H/2] is at an end). An interval whose bounds do not
+// all hold is halved, down to a minimum width; a node whose own exact value breaks a limit
+// ends the halving there (a real violation).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "throwkit/core/limit_slack.hpp"
+#include "throwkit/trajectory/throw_trajectory.hpp"
+
+namespace throwkit::trajectory {
+
+namespace {
+
+constexpr double kRatioMax = 1 + kLimitRelSlack;
+// The scale search accepts a proof whose worst ratio is within 0.5 % per derivative order of a
+// limit; bounds that close are tightened down to intervals of kTightStep [s].
+constexpr double kTight = 0.995;
+constexpr double kTightStep = 2e-3;
+
+struct Node {
+  double t = 0;
+  TipMotion m;
+  TipJacobian J;
+};
+
+struct JerkBound {
+  double linear = 0, angular = 0;
+};
+
+double ratio(double value, double limit) { return std::isfinite(limit) ? value / limit : 0; }
+
+}  // namespace
+
+long g_scans=0, g_samples=0;
+CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, double t1,
+                                        bool stop_at_violation) const {
+  CartesianPeaks pk; ++g_scans;
+  const int n = tr.dof();
+  if (!(t1 > t0)) return pk;
+  std::vector<std::size_t> cur(n, 0), bcur(n, 0);
+  double q[RevoluteChain::kMaxDof], dq[RevoluteChain::kMaxDof], ddq[RevoluteChain::kMaxDof];
+  double d1[RevoluteChain::kMaxDof], d2[RevoluteChain::kMaxDof], d3[RevoluteChain::kMaxDof];
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, RevoluteChain::kMaxDof, 1> x(n);
+  const auto eval = [&](double t) {
+    for (int i = 0; i < n; ++i) {
+      const JointState s = state_at(tr.joints[i], t, cur[i]);
+      q[i] = s.q, dq[i] = s.dq, ddq[i] = s.ddq;
+    }
+    Node nd; ++g_samples;
+    nd.t = t;
+    nd.m = tip_.at(q, dq, ddq, nullptr, &nd.J);  // jerk without the joint jerks' own part J x
+    return nd;
+  };
+  bool violated = false;
+  const auto note = [&](double t, double value, double limit, int order) {
+    const double r = ratio(value, limit);
+    if (r > pk.worst_ratio) pk.worst_ratio = r, pk.t_worst = t, pk.worst_order = order;
+  };
+  const double h_min = opt_.cert_min_step;
+  // returns false when a violation ends the scan
+  const auto check = [&](const Node& a, const Node& b, auto&& self) -> bool {
+    const double H = b.t - a.t;
+    bool constant_jerk = true;
+    double cut = -1;  // a piece boundary inside, the nearest to the middle
+    for (int i = 0; i < n; ++i) {
+      const MotionBounds mb = motion_bounds(tr.joints[i], a.t, b.t, bcur[i]);
+      d1[i] = mb.dq, d2[i] = mb.ddq, d3[i] = mb.jerk, x[i] = mb.jerk_value;
+      constant_jerk = constant_jerk && mb.pieces <= 1;
+      if (mb.inner_cut > 0 && (cut < 0 || std::abs(mb.inner_cut - (a.t + b.t) / 2) < std::abs(cut - (a.t + b.t) / 2)))
+        cut = mb.inner_cut;
+    }
+    // the tip's jerk: exact at both nodes (J x + the rest) when the joint jerks x are constant,
+    // Lipschitz in between with the snap bound; else the plain third-order bound
+    const TipDerivativeBounds db = tip_.derivative_bounds(d1, d2, d3);
+    JerkBound jb{db.linear[3], db.angular[3]};
+    double node_jl = 0, node_jw = 0;  // exact node jerks (constant joint jerks only)
+    if (constant_jerk) {
+      const Eigen::Matrix<double, 6, 1> xa = a.J * x, xb = b.J * x;
+      const double la = (xa.head<3>() + a.m.j).norm(), lb = (xb.head<3>() + b.m.j).norm();
+      const double wa = (xa.tail<3>() + a.m.ddw).norm(), wb = (xb.tail<3>() + b.m.ddw).norm();
+      node_jl = std::max(la, lb), node_jw = std::max(wa, wb);
+      jb.linear = std::min(jb.linear, std::max(node_jl, (la + lb + db.linear[4] * H) / 2));
+      jb.angular = std::min(jb.angular, std::max(node_jw, (wa + wb + db.angular[4] * H) / 2));
+    }
+    const auto speed = [&](const Eigen::Vector3d& va, const Eigen::Vector3d& aa, const Eigen::Vector3d& vb,
+                           const Eigen::Vector3d& ab, double j) {
+      const double rem = j * H * H / 8;
+      return std::max({va.norm(), vb.norm(), (va + aa * (H / 2)).norm() + rem, (vb - ab * (H / 2)).norm() + rem});
+    };
+    const auto accel = [&](const Eigen::Vector3d& aa, const Eigen::Vector3d& ab, double j) {
+      return std::max({aa.norm(), ab.norm(), (aa.norm() + ab.norm() + j * H) / 2});
+    };
+    const double v = speed(a.m.v, a.m.a, b.m.v, b.m.a, jb.linear);
+    const double w = speed(a.m.w, a.m.dw, b.m.w, b.m.dw, jb.angular);
+    const double acc = accel(a.m.a, b.m.a, jb.linear), dw = accel(a.m.dw, b.m.dw, jb.angular);
+    const double r = std::max({ratio(v, lim_.cart_v), ratio(w, lim_.rot_v), ratio(acc, lim_.cart_a),
+                               ratio(dw, lim_.rot_a), ratio(jb.linear, lim_.cart_j), ratio(jb.angular, lim_.rot_j)});
+    const double tm = (a.t + b.t) / 2;
+    // exact values at the nodes: a violation there is real (halving cannot remove it) and its
+    // size, not the bound's, guides the time-scaling
+    const double nv = std::max(a.m.v.norm(), b.m.v.norm()), nw = std::max(a.m.w.norm(), b.m.w.norm());
+    const double na = std::max(a.m.a.norm(), b.m.a.norm()), ndw = std::max(a.m.dw.norm(), b.m.dw.norm());
+    const double node_r =
+        std::max({ratio(nv, lim_.cart_v), ratio(nw, lim_.rot_v), ratio(na, lim_.cart_a), ratio(ndw, lim_.rot_a),
+                  ratio(node_jl, lim_.cart_j), ratio(node_jw, lim_.rot_j)});
+    if (node_r > kRatioMax) {
+      violated = true;
+      note(tm, nv, lim_.cart_v, 1);
+      note(tm, nw, lim_.rot_v, 1);
+      note(tm, na, lim_.cart_a, 2);
+      note(tm, ndw, lim_.rot_a, 2);
+      note(tm, node_jl, lim_.cart_j, 3);
+      note(tm, node_jw, lim_.rot_j, 3);
+      return !stop_at_violation;
+    }
+    // Refine where the bound fails, and also (down to kTightStep) where it passes within
+    // kTight of a limit while the nodes are further away: the scale search stops at a bound
+    // that close to a limit, which must then be close to the trajectory's own values.
+    const bool fails = r > kRatioMax, loose = r > kTight && r > node_r + 1e-3 && H > kTightStep;
+    if (fails || loose) {
+      if (cut > a.t && cut < b.t) {  // first make the joint jerks constant on each part
+        const Node mid = eval(cut);
+        return self(a, mid, self) && self(mid, b, self);
+      }
+      if (H > 2 * h_min) {
+        const Node mid = eval(tm);
+        return self(a, mid, self) && self(mid, b, self);
+      }
+      violated = violated || fails;  // cannot be proved at the narrowest width
+    }
+    pk.v = std::max(pk.v, v), pk.w = std::max(pk.w, w), pk.a = std::max(pk.a, acc);
+    pk.dw = std::max(pk.dw, dw), pk.j = std::max(pk.j, jb.linear), pk.ddw = std::max(pk.ddw, jb.angular);
+    note(tm, v, lim_.cart_v, 1);
+    note(tm, w, lim_.rot_v, 1);
+    note(tm, acc, lim_.cart_a, 2);
+    note(tm, dw, lim_.rot_a, 2);
+    note(tm, jb.linear, lim_.cart_j, 3);
+    note(tm, jb.angular, lim_.rot_j, 3);
+    return !(violated && stop_at_violation);
+  };
+  // first nodes at most cert_step apart; piece boundaries are added where a proof needs them
+  const long steps = std::max(1L, static_cast<long>(std::ceil((t1 - t0) / opt_.cert_step - 1e-9)));
+  Node a = eval(t0);
+  for (long k = 1; k <= steps; ++k) {
+    const Node b = eval(k == steps ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(steps));
+    if (!check(a, b, check)) break;
+    a = b;
+  }
+  return pk;
+}
+
+}  // namespace throwkit::trajectory
