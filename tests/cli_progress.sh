@@ -39,14 +39,22 @@ check_bar flip-solve configurations flip
 [ -s flips.csv ] || fail "flip-solve on a terminal wrote no rows"
 grep -aq ETA flips.csv && fail "flip-solve: the bar went into the output file"
 
-# throw-traj: a THROWSET batch of 800 copies of one release state.
-for _ in $(seq 800); do echo "0 0.2 0 -1.8 0 2.0 0.8   0 1.2 0 1.0 0 0.5 0   1.0 0.0 0.0"; done >rows.txt
+# throw-traj: a THROWSET batch of copies of one release state, sized from a 1000-row probe's own
+# time so that it plans for about 3 s, over the bar's 1 s delay, on any build.
+row="0 0.2 0 -1.8 0 2.0 0.8   0 1.2 0 1.0 0 0.5 0   1.0 0.0 0.0"
+for _ in $(seq 1000); do echo "$row"; done >rows.txt
+"$bin/make_throwset" probe.tkb <rows.txt || fail "make_throwset"
+t0=$(date +%s.%N)
+"$bin/throw-traj" -q -i probe.tkb -o probe_t.tkb || fail "throw-traj probe: exit $?"
+t1=$(date +%s.%N)
+n=$(awk -v a="$t0" -v b="$t1" 'BEGIN { n = int(3 * 1000 / (b - a + 1e-3)) + 1; if (n > 100000) n = 100000; print n }')
+for _ in $(seq "$n"); do echo "$row"; done >rows.txt
 "$bin/make_throwset" ts.tkb <rows.txt || fail "make_throwset"
 on_tty traj "$bin/throw-traj" -i ts.tkb -o tt.tkb || fail "throw-traj on a terminal: exit $?"
 check_bar throw-traj "release states" traj
 "$bin/throw-traj" -i ts.tkb -o tt2.tkb 2>"$tmp/traj.err" || fail "throw-traj (stderr to a file): exit $?"
 grep -aq 'ETA' "$tmp/traj.err" && fail "throw-traj drew a bar into a file"
-[ "$(wc -l <"$tmp/traj.err")" -eq 801 ] || fail "throw-traj stderr to a file: $(wc -l <"$tmp/traj.err") lines, want 800 rows + summary"
+[ "$(wc -l <"$tmp/traj.err")" -eq $((n + 1)) ] || fail "throw-traj stderr to a file: $(wc -l <"$tmp/traj.err") lines, want $n rows + summary"
 
 # hedgehog-build (the first tool with the bar): binning, then the directions.
 on_tty hb "$bin/hedgehog-build" --dq 0.25 --threads 1 -o hb.tkb || fail "hedgehog-build on a terminal: exit $?"

@@ -1,6 +1,6 @@
 // Time per planned throw (approach + braking) on the Panda from the ready pose: joint limits only
-// (closed-form pieces, analytic extrema), and with every Cartesian limit (sampled check plus the
-// time-scaling search where a limit binds). Release states drawn once (fixed seed), kept when
+// (closed-form pieces, analytic extrema), and with every Cartesian limit (the proof between nodes plus
+// the time-scaling search where a limit binds). Release states drawn once (fixed seed), kept when
 // feasible, and cycled. The counter median_us is the median wall time of one throw.
 #include <algorithm>
 #include <chrono>
@@ -59,13 +59,12 @@ const std::vector<Release>& releases() {
   return out;
 }
 
-void run(benchmark::State& state, bool cartesian, double cart_step = 2.5e-4) {
+void run(benchmark::State& state, bool cartesian) {
   const Setup& s = setup();
   tj::PlanOptions o;
   o.cartesian = cartesian;
   o.report_peaks = false;  // the joint-only stage: no Cartesian sampling at all
   o.time_grid = 1e-3;
-  o.cart_step = cart_step;
   const tj::Planner planner(s.chain, s.lim, o);
   const auto& rs = releases();
   std::size_t i = 0;
@@ -84,11 +83,8 @@ void run(benchmark::State& state, bool cartesian, double cart_step = 2.5e-4) {
 
 void BM_PlanJointLimits(benchmark::State& state) { run(state, false); }
 void BM_PlanAllLimits(benchmark::State& state) { run(state, true); }
-//! The Cartesian check at the controller's own 1 kHz instead of the default 0.25 ms.
-void BM_PlanAllLimitsStep1ms(benchmark::State& state) { run(state, true, 1e-3); }
 
 }  // namespace
 
 BENCHMARK(BM_PlanJointLimits)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanAllLimits)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_PlanAllLimitsStep1ms)->Unit(benchmark::kMicrosecond);

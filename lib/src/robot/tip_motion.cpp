@@ -15,6 +15,16 @@ TipMotionModel::TipMotionModel(const RevoluteChain& chain) : chain_(chain) {
 
 TipMotion TipMotionModel::at(const double* q, const double* dq, const double* ddq, const double* dddq,
                              TipJacobian* jac) const {
+  return motion<true>(q, dq, ddq, dddq, jac);
+}
+
+TipMotion TipMotionModel::twist_rate(const double* q, const double* dq, const double* ddq) const {
+  return motion<false>(q, dq, ddq, nullptr, nullptr);
+}
+
+template <bool kJerk>
+TipMotion TipMotionModel::motion(const double* q, const double* dq, const double* ddq, const double* dddq,
+                                 TipJacobian* jac) const {
   const std::vector<Rigid>& E = chain_.links();
   TipMotion m;  // v, a, j: of the current joint origin; w, dw, ddw: of the link after the joints so far
   Rigid T = E[0];
@@ -23,16 +33,19 @@ TipMotion TipMotionModel::at(const double* q, const double* dq, const double* dd
     const Eigen::Vector3d z = T.R.col(2), o = T.t;
     if (jac) jac->col(i) << o, z;  // the origin for now
     // the axis turns with the link before joint i: z' = w x z, z'' = dw x z + w x (w x z)
-    const Eigen::Vector3d dz = m.w.cross(z), ddz = m.dw.cross(z) + m.w.cross(dz);
-    m.ddw += 2 * dz * ddq[i] + ddz * dq[i];
-    if (dddq) m.ddw += z * dddq[i];
+    const Eigen::Vector3d dz = m.w.cross(z);
+    if constexpr (kJerk) {
+      const Eigen::Vector3d ddz = m.dw.cross(z) + m.w.cross(dz);
+      m.ddw += 2 * dz * ddq[i] + ddz * dq[i];
+      if (dddq) m.ddw += z * dddq[i];
+    }
     m.dw += z * ddq[i] + dz * dq[i];
     m.w += z * dq[i];
     T = T.rotz(std::cos(q[i]), std::sin(q[i])) * E[static_cast<std::size_t>(i) + 1];
     const Eigen::Vector3d d = T.t - o;  // fixed in the link after joint i: d' = w x d
-    const Eigen::Vector3d wd = m.w.cross(d);
-    m.j += m.ddw.cross(d) + 2 * m.dw.cross(wd) + m.w.cross(m.dw.cross(d)) + m.w.cross(m.w.cross(wd));
-    m.a += m.dw.cross(d) + m.w.cross(wd);
+    const Eigen::Vector3d wd = m.w.cross(d), dwd = m.dw.cross(d), wwd = m.w.cross(wd);
+    if constexpr (kJerk) m.j += m.ddw.cross(d) + 2 * m.dw.cross(wd) + m.w.cross(dwd + wwd);
+    m.a += dwd + wwd;
     m.v += wd;
   }
   if (jac)
@@ -44,22 +57,26 @@ TipMotion TipMotionModel::at(const double* q, const double* dq, const double* dd
 }
 
 TipDerivativeBounds TipMotionModel::derivative_bounds(const double* d1, const double* d2, const double* d3) const {
-  static constexpr double C[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 1, 0}, {1, 3, 3, 1}};  // binomials
+  // Leibniz's rule, written out: z' = w x z (w of the link before the joint), w gains z q' at
+  // each joint, a link's offset d has d' = w x d (w after the joint) and |d| fixed; the tip is
+  // the base origin plus the sum of the offsets. q^(4) = 0 between jerk changes.
   TipDerivativeBounds out;
-  double W[4] = {};  // |w^(k)| of the link after the joints so far, k = 0..3
+  double W0 = 0, W1 = 0, W2 = 0, W3 = 0;  // |w^(k)| of the link after the joints so far
+  double L1 = 0, L2 = 0, L3 = 0, L4 = 0;
   for (int i = 0; i < dof(); ++i) {
-    const double Q[5] = {0, d1[i], d2[i], d3[i], 0};  // |q^(k)|; q^(4) = 0 between jerk changes
-    double Z[4] = {1, 0, 0, 0};                        // |z^(k)|, z' = w x z (w before joint i)
-    for (int k = 1; k < 4; ++k)
-      for (int m = 0; m < k; ++m) Z[k] += C[k - 1][m] * W[m] * Z[k - 1 - m];
-    for (int k = 3; k >= 0; --k)  // w_after = w_before + z q': (z q')^(k) by Leibniz
-      for (int m = 0; m <= k; ++m) W[k] += C[k][m] * Z[m] * Q[k - m + 1];
-    double D[5] = {length_[static_cast<std::size_t>(i)], 0, 0, 0, 0};  // |d^(k)|, d' = w x d
-    for (int k = 1; k < 5; ++k)
-      for (int m = 0; m < k; ++m) D[k] += C[k - 1][m] * W[m] * D[k - 1 - m];
-    for (int k = 1; k < 5; ++k) out.linear[k] += D[k];  // tip = o_0 + sum of the d's, o_0 fixed
+    const double Z1 = W0, Z2 = W1 + W0 * W0, Z3 = W2 + 2 * W1 * Z1 + W0 * Z2;  // |z^(k)|
+    const double q1 = d1[i], q2 = d2[i], q3 = d3[i];
+    W3 += 3 * Z1 * q3 + 3 * Z2 * q2 + Z3 * q1;
+    W2 += q3 + 2 * Z1 * q2 + Z2 * q1;
+    W1 += q2 + Z1 * q1;
+    W0 += q1;
+    const double l = length_[static_cast<std::size_t>(i)];  // |d^(k)| / |d|:
+    const double D1 = W0, D2 = W0 * D1 + W1, D3 = W0 * D2 + 2 * W1 * D1 + W2;
+    const double D4 = W0 * D3 + 3 * W1 * D2 + 3 * W2 * D1 + W3;
+    L1 += l * D1, L2 += l * D2, L3 += l * D3, L4 += l * D4;
   }
-  for (int k = 1; k < 5; ++k) out.angular[k] = W[k - 1];
+  out.linear[1] = L1, out.linear[2] = L2, out.linear[3] = L3, out.linear[4] = L4;
+  out.angular[1] = W0, out.angular[2] = W1, out.angular[3] = W2, out.angular[4] = W3;
   return out;
 }
 

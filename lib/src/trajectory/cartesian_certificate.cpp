@@ -27,12 +27,12 @@ namespace {
 constexpr double kRatioMax = 1 + kLimitRelSlack;
 // The scale search accepts a proof whose worst ratio is within 0.5 % per derivative order of a
 // limit; bounds that close are tightened down to intervals of kTightStep [s].
-constexpr double kTight = 0.995;
+constexpr double kTight = 0.95;
 constexpr double kTightStep = 2e-3;
 
 struct Node {
   double t = 0;
-  TipMotion m;
+  TipMotion m;  // m.j, m.ddw: the tip's jerk without the joint jerks' own part J x
   TipJacobian J;
 };
 
@@ -44,10 +44,9 @@ double ratio(double value, double limit) { return std::isfinite(limit) ? value /
 
 }  // namespace
 
-long g_scans=0, g_samples=0;
-CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, double t1,
-                                        bool stop_at_violation) const {
-  CartesianPeaks pk; ++g_scans;
+CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, double t1, bool stop_at_violation,
+                                        double first) const {
+  CartesianPeaks pk;
   const int n = tr.dof();
   if (!(t1 > t0)) return pk;
   std::vector<std::size_t> cur(n, 0), bcur(n, 0);
@@ -59,9 +58,9 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
       const JointState s = state_at(tr.joints[i], t, cur[i]);
       q[i] = s.q, dq[i] = s.dq, ddq[i] = s.ddq;
     }
-    Node nd; ++g_samples;
+    Node nd;
     nd.t = t;
-    nd.m = tip_.at(q, dq, ddq, nullptr, &nd.J);  // jerk without the joint jerks' own part J x
+    nd.m = tip_.at(q, dq, ddq, nullptr, &nd.J);
     return nd;
   };
   bool violated = false;
@@ -87,25 +86,51 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
     const TipDerivativeBounds db = tip_.derivative_bounds(d1, d2, d3);
     JerkBound jb{db.linear[3], db.angular[3]};
     double node_jl = 0, node_jw = 0;  // exact node jerks (constant joint jerks only)
+    Eigen::Vector3d jla = Eigen::Vector3d::Zero(), jlb = jla, jwa = jla, jwb = jla;
     if (constant_jerk) {
       const Eigen::Matrix<double, 6, 1> xa = a.J * x, xb = b.J * x;
-      const double la = (xa.head<3>() + a.m.j).norm(), lb = (xb.head<3>() + b.m.j).norm();
-      const double wa = (xa.tail<3>() + a.m.ddw).norm(), wb = (xb.tail<3>() + b.m.ddw).norm();
+      jla = xa.head<3>() + a.m.j, jlb = xb.head<3>() + b.m.j;
+      jwa = xa.tail<3>() + a.m.ddw, jwb = xb.tail<3>() + b.m.ddw;
+      const double la = jla.norm(), lb = jlb.norm(), wa = jwa.norm(), wb = jwb.norm();
       node_jl = std::max(la, lb), node_jw = std::max(wa, wb);
       jb.linear = std::min(jb.linear, std::max(node_jl, (la + lb + db.linear[4] * H) / 2));
       jb.angular = std::min(jb.angular, std::max(node_jw, (wa + wb + db.angular[4] * H) / 2));
     }
+    const double h = H / 2;  // each half from its nearer node
+    // second order: |V_a + A_a s| + JB s^2/2 is convex in s, so its maximum is at an end
     const auto speed = [&](const Eigen::Vector3d& va, const Eigen::Vector3d& aa, const Eigen::Vector3d& vb,
                            const Eigen::Vector3d& ab, double j) {
-      const double rem = j * H * H / 8;
-      return std::max({va.norm(), vb.norm(), (va + aa * (H / 2)).norm() + rem, (vb - ab * (H / 2)).norm() + rem});
+      const double rem = j * h * h / 2;
+      return std::max({va.norm(), vb.norm(), (va + aa * h).norm() + rem, (vb - ab * h).norm() + rem});
     };
     const auto accel = [&](const Eigen::Vector3d& aa, const Eigen::Vector3d& ab, double j) {
       return std::max({aa.norm(), ab.norm(), (aa.norm() + ab.norm() + j * H) / 2});
     };
-    const double v = speed(a.m.v, a.m.a, b.m.v, b.m.a, jb.linear);
-    const double w = speed(a.m.w, a.m.dw, b.m.w, b.m.dw, jb.angular);
-    const double acc = accel(a.m.a, b.m.a, jb.linear), dw = accel(a.m.dw, b.m.dw, jb.angular);
+    double v = speed(a.m.v, a.m.a, b.m.v, b.m.a, jb.linear);
+    double w = speed(a.m.w, a.m.dw, b.m.w, b.m.dw, jb.angular);
+    double acc = accel(a.m.a, b.m.a, jb.linear), dw = accel(a.m.dw, b.m.dw, jb.angular);
+    if (constant_jerk) {
+      // third order with the exact node jerks and the snap bound S: P(s) = V + A s + j s^2/2
+      // departs from its chord over [0, h] by at most |j| h^2/8, the chord's norm is at most its
+      // larger end, and V departs from P by at most S s^3/6
+      const auto speed3 = [&](const Eigen::Vector3d& va, const Eigen::Vector3d& aa, const Eigen::Vector3d& ja,
+                              const Eigen::Vector3d& vb, const Eigen::Vector3d& ab, const Eigen::Vector3d& jbv,
+                              double snap) {
+        const double rem = snap * h * h * h / 6;  // the chord's ends: the node and P(h)
+        return std::max(std::max(va.norm(), (va + aa * h + ja * (h * h / 2)).norm()) + ja.norm() * h * h / 8,
+                        std::max(vb.norm(), (vb - ab * h + jbv * (h * h / 2)).norm()) + jbv.norm() * h * h / 8) +
+               rem;
+      };
+      const auto accel3 = [&](const Eigen::Vector3d& aa, const Eigen::Vector3d& ja, const Eigen::Vector3d& ab,
+                              const Eigen::Vector3d& jbv, double snap) {
+        const double rem = snap * h * h / 2;
+        return std::max({aa.norm(), ab.norm(), (aa + ja * h).norm() + rem, (ab - jbv * h).norm() + rem});
+      };
+      v = std::min(v, speed3(a.m.v, a.m.a, jla, b.m.v, b.m.a, jlb, db.linear[4]));
+      w = std::min(w, speed3(a.m.w, a.m.dw, jwa, b.m.w, b.m.dw, jwb, db.angular[4]));
+      acc = std::min(acc, accel3(a.m.a, jla, b.m.a, jlb, db.linear[4]));
+      dw = std::min(dw, accel3(a.m.dw, jwa, b.m.dw, jwb, db.angular[4]));
+    }
     const double r = std::max({ratio(v, lim_.cart_v), ratio(w, lim_.rot_v), ratio(acc, lim_.cart_a),
                                ratio(dw, lim_.rot_a), ratio(jb.linear, lim_.cart_j), ratio(jb.angular, lim_.rot_j)});
     const double tm = (a.t + b.t) / 2;
@@ -153,10 +178,20 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
   };
   // first nodes at most cert_step apart; piece boundaries are added where a proof needs them
   const long steps = std::max(1L, static_cast<long>(std::ceil((t1 - t0) / opt_.cert_step - 1e-9)));
+  const auto grid = [&](long k) {
+    return k == steps ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(steps);
+  };
+  // the grid interval holding `first` is proved first: a violation there ends a stopping scan
+  // at once (the scale search passes where the previous trial was worst)
+  long k_first = -1;
+  if (first >= t0 && first <= t1) {
+    k_first = std::min(steps - 1, static_cast<long>((first - t0) / (t1 - t0) * static_cast<double>(steps)));
+    if (!check(eval(grid(k_first)), eval(grid(k_first + 1)), check)) return pk;
+  }
   Node a = eval(t0);
   for (long k = 1; k <= steps; ++k) {
-    const Node b = eval(k == steps ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(steps));
-    if (!check(a, b, check)) break;
+    const Node b = eval(grid(k));
+    if (k - 1 != k_first && !check(a, b, check)) break;
     a = b;
   }
   return pk;

@@ -67,7 +67,7 @@ RolledPlan plan_rolled(const Planner& planner, const RevoluteChain& chain, const
   Eigen::VectorXd q = q_r;
   q(last) += *c;
   try {
-    out.tr = planner.plan(start, q, dq_r);
+    out.tr = planner.plan(start, q, dq_r, out.tr.scale_brake);  // turning the hand leaves the braking as it was
   } catch (const Error&) {
     out.roll = Roll::replan_failed;
     return out;

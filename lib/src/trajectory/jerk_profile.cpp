@@ -12,13 +12,19 @@ JointState eval_piece(const Piece& p, double s) {
           p.ddq + s * p.jerk};
 }
 
-double ramp_time(double dv, double a_max, double j_max) {
+namespace {
+
+inline double ramp_time_inline(double dv, double a_max, double j_max) {
   dv = std::abs(dv);
   if (dv == 0) return 0;
   if (std::isinf(j_max)) return dv / a_max;
   if (dv * j_max < a_max * a_max) return 2 * std::sqrt(dv / j_max);
   return dv / a_max + a_max / j_max;
 }
+
+}  // namespace
+
+double ramp_time(double dv, double a_max, double j_max) { return ramp_time_inline(dv, a_max, j_max); }
 
 double append_ramp(std::vector<Piece>& out, double t, double q, double v1, double v2, double a_max,
                    double j_max) {
@@ -54,7 +60,7 @@ double append_ramp(std::vector<Piece>& out, double t, double q, double v1, doubl
 namespace {
 
 double ramp_disp(double v1, double v2, const JointDynLimits& lim) {
-  return (v1 + v2) / 2 * ramp_time(v2 - v1, lim.a, lim.j);
+  return (v1 + v2) / 2 * ramp_time_inline(v2 - v1, lim.a, lim.j);
 }
 
 }  // namespace
@@ -63,7 +69,7 @@ std::vector<ApproachShape> approach_candidates(double d, double vr, const JointD
   std::vector<ApproachShape> out;
   const auto h = [&](double vc) { return d - ramp_disp(0, vc, lim) - ramp_disp(vc, vr, lim); };
   const auto total = [&](double vc, double tc) {
-    return ramp_time(vc, lim.a, lim.j) + tc + ramp_time(vr - vc, lim.a, lim.j);
+    return ramp_time_inline(vc, lim.a, lim.j) + tc + ramp_time_inline(vr - vc, lim.a, lim.j);
   };
   for (const double vc : {lim.v, -lim.v}) {
     const double tc = h(vc) / vc;
@@ -77,14 +83,28 @@ std::vector<ApproachShape> approach_candidates(double d, double vr, const JointD
     if (h0 == 0) {
       out.push_back({v0, 0, total(v0, 0)});
     } else if ((h0 < 0) != (h1 < 0) && h1 != 0) {
-      double lo = v0, hi = v1, hlo = h0;
+      // Illinois regula falsi: the bracket [lo, hi] keeps the sign change and shrinks to 1e-15
+      // (h is smooth on each side of a ramp's triangle/trapezoid switch; a bisection step
+      // whenever the secant point would not shrink the bracket by half keeps it robust)
+      double lo = v0, hi = v1, hlo = h0, hhi = h1;
+      int side = 0;
       for (int it = 0; it < 200 && hi - lo > 1e-15 * (1 + std::abs(lo)); ++it) {
-        const double mid = (lo + hi) / 2, hm = h(mid);
+        double mid = (lo * hhi - hi * hlo) / (hhi - hlo);
+        if (!(mid > lo && mid < hi) || it % 4 == 3) mid = (lo + hi) / 2;
+        const double hm = h(mid);
+        if (hm == 0) {
+          lo = hi = mid;
+          hlo = hhi = 0;
+          break;
+        }
         if ((hm < 0) == (hlo < 0)) {
-          lo = mid;
-          hlo = hm;
+          lo = mid, hlo = hm;
+          if (side == -1) hhi /= 2;
+          side = -1;
         } else {
-          hi = mid;
+          hi = mid, hhi = hm;
+          if (side == 1) hlo /= 2;
+          side = 1;
         }
       }
       const double vc = std::abs(h(lo)) < std::abs(h(hi)) ? lo : hi;
@@ -161,8 +181,11 @@ JointState state_at(const std::vector<Piece>& ps, double t, std::size_t& cur) {
   while (cur > 0 && ps[cur].t0 > t) --cur;
   const Piece& p = ps[cur];
   const double s = t - p.t0;
-  if (cur + 1 == ps.size() && s >= p.dt) return {eval_piece(p, p.dt).q, 0, 0};  // at rest after the last piece
-  return eval_piece(p, std::min(s, p.dt));
+  const double u = std::min(s, p.dt);
+  const JointState x{p.q + u * (p.dq + u * (p.ddq / 2 + u * p.jerk / 6)), p.dq + u * (p.ddq + u * p.jerk / 2),
+                     p.ddq + u * p.jerk};  // eval_piece, inlined: this runs per joint per node
+  if (cur + 1 == ps.size() && s >= p.dt) return {x.q, 0, 0};  // at rest after the last piece
+  return x;
 }
 
 MotionBounds motion_bounds(const std::vector<Piece>& ps, double ta, double tb, std::size_t& cur) {
@@ -180,9 +203,8 @@ MotionBounds motion_bounds(const std::vector<Piece>& ps, double ta, double tb, s
     const double s0 = std::max(0.0, ta - p.t0), s1 = std::min(p.dt, tb - p.t0);
     if (s1 < s0) continue;  // ends before ta
     const auto visit = [&](double s) {
-      const JointState x = eval_piece(p, s);
-      b.dq = std::max(b.dq, std::abs(x.dq));
-      b.ddq = std::max(b.ddq, std::abs(x.ddq));
+      b.dq = std::max(b.dq, std::abs(p.dq + s * (p.ddq + s * p.jerk / 2)));
+      b.ddq = std::max(b.ddq, std::abs(p.ddq + s * p.jerk));
     };
     visit(s0);
     visit(s1);

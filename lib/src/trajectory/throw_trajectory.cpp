@@ -30,6 +30,12 @@ Error no_solution(const std::string& m) { return Error(Exit::no_solution, m); }
 // twist at the cap, accepted by the query's checker, must be accepted here too.
 constexpr double kRatioMax = 1 + kLimitRelSlack;
 
+// The Cartesian time-scaling search: a trial aims at this worst ratio, and a passing scale is
+// kept once its worst ratio is within kScaleTol per derivative order of the limit (or the bracket
+// of passing and failing scales is that narrow).
+constexpr double kScaleTarget = 0.995;
+constexpr double kScaleTol = 1e-2;
+
 // Position limits are met to this tolerance [rad]: a motion that ends at rest exactly on a limit
 // lands there only up to rounding. clamp_positions then moves piece start positions that exceed a
 // limit by less than it onto the limit.
@@ -161,17 +167,24 @@ CartesianPeaks Planner::cartesian_peaks(const ThrowTrajectory& tr, double t0, do
 
 namespace {
 
-// Builds the trajectory with approach limits scaled by s_app and braking limits by s_brk
-// (velocity x s, acceleration x s^2, jerk x s^3: a time-scaling by 1/s).
-ThrowTrajectory build(const ArmLimits& L, const PlanOptions& opt, const Eigen::VectorXd& start,
-                      const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r, double s_app, double s_brk) {
+// Every joint's approach from rest at t = 0 to its release state, each with its own duration.
+struct JointApproaches {
+  std::vector<std::vector<Piece>> pieces;
+  double t_app = 0;  // the slowest joint's duration [s]
+  int slowest = 0;
+  double scale = 1;
+};
+
+// The approaches with limits scaled by s_app (velocity x s, acceleration x s^2, jerk x s^3: a
+// time-scaling by 1/s).
+JointApproaches plan_approaches(const ArmLimits& L, const Eigen::VectorXd& start, const Eigen::VectorXd& q_r,
+                                const Eigen::VectorXd& dq_r, double s_app) {
   const int n = static_cast<int>(start.size());
-  ThrowTrajectory tr;
-  tr.joints.assign(n, {});
-  tr.scale_approach = s_app;
-  tr.scale_brake = s_brk;
-  std::vector<std::vector<Piece>> app(n);
-  double t_app = 0;
+  JointApproaches ja;
+  ja.scale = s_app;
+  ja.pieces.assign(n, {});
+  std::vector<std::vector<Piece>>& app = ja.pieces;
+  double& t_app = ja.t_app;
   for (int i = 0; i < n; ++i) {
     const double d = q_r[i] - start[i];
     // The time-optimal shape at the scaled limits first; when none of its family stays within the
@@ -213,7 +226,7 @@ ThrowTrajectory build(const ArmLimits& L, const PlanOptions& opt, const Eigen::V
       clamp_positions(app[i], L.q_min[i], L.q_max[i]);
       if (dur > t_app) {
         t_app = dur;
-        tr.slowest_joint = i;
+        ja.slowest = i;
       }
     }
     if (!ok)
@@ -222,6 +235,22 @@ ThrowTrajectory build(const ArmLimits& L, const PlanOptions& opt, const Eigen::V
                         " rad/s cannot stay within its position limits [" + num(L.q_min[i]) + ", " +
                         num(L.q_max[i]) + "] rad");
   }
+  return ja;
+}
+
+// The trajectory: the approaches synchronised on the slowest joint, then braking with limits
+// scaled by s_brk.
+ThrowTrajectory build(const ArmLimits& L, const PlanOptions& opt, const Eigen::VectorXd& start,
+                      const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r, const JointApproaches& ja,
+                      double s_brk) {
+  const int n = static_cast<int>(start.size());
+  ThrowTrajectory tr;
+  tr.joints.assign(n, {});
+  tr.scale_approach = ja.scale;
+  tr.scale_brake = s_brk;
+  tr.slowest_joint = ja.slowest;
+  const std::vector<std::vector<Piece>>& app = ja.pieces;
+  const double t_app = ja.t_app;
   // Rest before the approach: the gripper command must not precede t = 0, and the release may
   // have to fall on the time grid.
   double t_rel = std::max(t_app, opt.release_delay);
@@ -333,7 +362,7 @@ ThrowTrajectory build(const ArmLimits& L, const PlanOptions& opt, const Eigen::V
 }  // namespace
 
 ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorXd& q_r,
-                              const Eigen::VectorXd& dq_r) const {
+                              const Eigen::VectorXd& dq_r, double brake_scale) const {
   const int n = chain_.dof();
   if (start.size() != n || q_r.size() != n || dq_r.size() != n)
     throw ValueError("configuration", "a configuration needs " + std::to_string(n) + " joint values");
@@ -364,17 +393,20 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
   for (int i = 0; i < n; ++i)
     bound = std::max(bound, approach_lower_bound(q_r[i] - start[i], dq_r[i], lim_.dq_max[i], lim_.ddq_max[i]));
 
-  ThrowTrajectory tr = build(lim_, opt_, start, q_r, dq_r, 1, 1);
+  JointApproaches approaches = plan_approaches(lim_, start, q_r, dq_r, 1);
+  ThrowTrajectory tr = build(lim_, opt_, start, q_r, dq_r, approaches, 1);
   CartesianPeaks peaks_app, peaks_brk;
   const double joint_only = tr.approach_joint_only;
   if (opt_.cartesian) {
-    // Time-scale the phase whose proof fails: the largest scale s in (0, 1] that passes, to 0.2 %
-    // of s. A pure time-scaling by 1/s would divide a quantity of derivative order p (speed 1,
+    // Time-scale the phase whose proof fails: the largest scale s in (0, 1] that passes, to about
+    // 1 %. A pure time-scaling by 1/s would divide a quantity of derivative order p (speed 1,
     // acceleration 2, jerk 3) by s^p; the release velocity is not scaled, so the next trial is
-    // s (0.999 / r)^(1/p) from the worst ratio r, kept inside the bracket of passing and failing
-    // scales (bisection when it falls outside), until a passing scale is within 0.2 %.
-    const auto phase = [&](const ThrowTrajectory& t, bool approach) {
-      return approach ? certified_peaks(t, 0, t.t_release) : certified_peaks(t, t.t_release, t.t_end);
+    // s (kScaleTarget / r)^(1/p) from the worst ratio r, with p from the last two trials once
+    // they exist, kept inside the bracket of passing and failing scales (bisection when it falls
+    // outside), until a passing worst ratio is within kScaleTol p of the limit.
+    const auto phase = [&](const ThrowTrajectory& t, bool approach, bool stop = false, double first = -1) {
+      return approach ? certified_peaks(t, 0, t.t_release, stop, first)
+                      : certified_peaks(t, t.t_release, t.t_end, stop, first);
     };
     double sa = 1, sb = 1;
     for (const bool approach : {true, false}) {
@@ -384,40 +416,65 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
         kept = last;
         continue;
       }
+      if (!approach && brake_scale > 0 && brake_scale < 1) {  // the caller's braking scale first
+        ThrowTrajectory given = build(lim_, opt_, start, q_r, dq_r, approaches, brake_scale);
+        const CartesianPeaks at_given = phase(given, false);
+        if (at_given.worst_ratio <= kRatioMax) {
+          kept = at_given;
+          sb = brake_scale;
+          tr = std::move(given);
+          continue;
+        }
+      }
       double lo = 0, hi = 1, s = 1;  // lo passes (0: none yet), hi fails
+      double t_phase0 = approach ? 0 : tr.t_release;  // the last trial's phase: start, duration
+      double d_phase = approach ? tr.t_release : tr.t_end - tr.t_release;
       double s_prev = 0, r_prev = 0;  // the trial before, for the secant
       int order_prev = 0;
       ThrowTrajectory best;
+      JointApproaches best_app;
       for (int k = 0; k < 60; ++k) {
         // the ratio falls more slowly than s^p (the release velocity keeps its value): once two
         // trials bound the same order, use the power the two show (secant in log-log)
         double power = last.worst_order;
         if (order_prev == last.worst_order && s_prev > 0 && r_prev != last.worst_ratio)
           power = std::clamp(std::log(r_prev / last.worst_ratio) / std::log(s_prev / s), 0.1, power);
-        double next = s * std::pow(0.998 / std::max(last.worst_ratio, 1e-3), 1.0 / power);
+        double next = s * std::pow(kScaleTarget / std::max(last.worst_ratio, 1e-3), 1.0 / power);
         next = std::max(next, s / 4);  // a joint at a scale of its own may keep the ratio up
+        // just over a limit with nothing passing yet: small steps, the ratio need not fall
+        // monotonically (a braking slowed down far enough can raise the tip's speed again)
+        if (lo == 0 && last.worst_ratio < 1.02) next = std::max(next, 0.97 * s);
         if (!(next > lo && next < hi)) next = lo > 0 ? (lo + hi) / 2 : hi / 2;
         if (s <= 1.0 / 64) break;
         next = std::max(next, 1.0 / 64);
         s_prev = s, r_prev = last.worst_ratio, order_prev = last.worst_order;
         s = next;
-        ThrowTrajectory trial = build(lim_, opt_, start, q_r, dq_r, approach ? s : sa, approach ? sb : s);
-        last = phase(trial, approach);
+        JointApproaches trial_app = approach ? plan_approaches(lim_, start, q_r, dq_r, s) : JointApproaches{};
+        ThrowTrajectory trial = build(lim_, opt_, start, q_r, dq_r, approach ? trial_app : approaches, approach ? sb : s);
+        // where the last trial was worst, mapped to the new phase's duration, is proved first
+        // and a violation there ends the trial early
+        const double t0_old = approach ? 0 : t_phase0, t0_new = approach ? 0 : trial.t_release;
+        const double d_new = approach ? trial.t_release : trial.t_end - trial.t_release;
+        const double first = t0_new + (last.t_worst - t0_old) / d_phase * d_new;
+        d_phase = d_new, t_phase0 = t0_new;
+        last = phase(trial, approach, true, first);
         if (last.worst_ratio <= kRatioMax) {
           lo = s;
           kept = last;
           best = std::move(trial);
-          if (last.worst_ratio >= 1 - 5e-3 * last.worst_order) break;  // within 0.5 % of the scale that binds
+          if (approach) best_app = std::move(trial_app);
+          if (last.worst_ratio >= 1 - kScaleTol * last.worst_order) break;  // within 0.5 % of the scale that binds
         } else {
           hi = s;
         }
-        if (lo > 0 && hi - lo <= 5e-3 * hi) break;
+        if (lo > 0 && hi - lo <= kScaleTol * hi) break;
       }
       if (lo == 0)
         throw no_solution(std::string("the tip's Cartesian limits cannot be met during the ") +
                           (approach ? "approach" : "braking") + " even slowed down 64 times");
       (approach ? sa : sb) = lo;
       tr = std::move(best);
+      if (approach) approaches = std::move(best_app);
     }
   }
   tr.approach_bound = bound;
@@ -446,7 +503,7 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
     for (int k = 0; k <= 20; ++k) {
       const double t = tr.t_release + 2.5e-4 * k;
       const ArmState s = tr.at(t);
-      const double along = tip_.at(s.q.data(), s.dq.data(), s.ddq.data()).a.dot(u);
+      const double along = tip_.twist_rate(s.q.data(), s.dq.data(), s.ddq.data()).a.dot(u);
       tr.release_push = std::max(tr.release_push, along);
       if (along > 0) tr.release_push_time = 2.5e-4 * k;
     }

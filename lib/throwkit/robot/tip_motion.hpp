@@ -42,6 +42,8 @@ class TipMotionModel {
   //! the geometric Jacobian at q (as RevoluteChain::jacobian).
   TipMotion at(const double* q, const double* dq, const double* ddq, const double* dddq = nullptr,
                TipJacobian* jac = nullptr) const;
+  //! The twist and its derivative only (j and ddw left zero): cheaper.
+  TipMotion twist_rate(const double* q, const double* dq, const double* ddq) const;
   //! Given |q̇_i| <= d1[i], |q̈_i| <= d2[i], |q⃛_i| <= d3[i] over a time span, the tip's
   //! derivatives there, whatever the configuration (only the fixed distances between consecutive
   //! joint origins enter). Orders 1-3 always hold; order 4 only where every joint's jerk is
@@ -49,6 +51,8 @@ class TipMotionModel {
   TipDerivativeBounds derivative_bounds(const double* d1, const double* d2, const double* d3) const;
 
  private:
+  template <bool kJerk>
+  TipMotion motion(const double* q, const double* dq, const double* ddq, const double* dddq, TipJacobian* jac) const;
   RevoluteChain chain_;
   std::vector<double> length_;  // |o_{i+1} - o_i|: joint i's origin to the next one's (the tip's for the last)
 };

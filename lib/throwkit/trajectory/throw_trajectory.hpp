@@ -32,7 +32,7 @@ struct ArmLimits {
 struct PlanOptions {
   bool cartesian = true;        //!< enforce the tip's Cartesian limits (else only report peaks)
   double cart_step = 2.5e-4;    //!< step of the sampled Cartesian peaks (report only) [s]
-  double cert_step = 0.064;     //!< first node spacing of the Cartesian proof [s] (docs/trajectory.md)
+  double cert_step = 0.128;     //!< first node spacing of the Cartesian proof [s] (docs/trajectory.md)
   double cert_min_step = 1.0 / 32768;  //!< narrowest interval the proof halves down to [s]
   double release_delay = 0;     //!< gripper open command this long before release [s], >= 0
   double time_grid = 0;         //!< when > 0, pad the start with rest so t_release is a multiple [s]
@@ -86,7 +86,11 @@ class Planner {
   //! -> usage_error naming the joint and the quantity; no way to stop within the position limits,
   //! an approach that cannot stay in them, or Cartesian limits that cannot be met -> Error
   //! no_solution naming the joint or quantity.
-  ThrowTrajectory plan(const Eigen::VectorXd& start, const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r) const;
+  //! brake_scale in (0, 1]: the braking scale to prove first (a replan whose braking cannot
+  //! differ, e.g. with only the hand turned, keeps the first plan's); the search runs only when
+  //! the braking at that scale fails.
+  ThrowTrajectory plan(const Eigen::VectorXd& start, const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r,
+                       double brake_scale = 0) const;
   //! The tip's peak Cartesian quantities of a trajectory over [t0, t1] at the planner's step;
   //! with stop_at_violation the scan ends at the first value over its limit; step > 0 replaces
   //! the planner's step [s].
@@ -95,8 +99,10 @@ class Planner {
   //! Proven upper bounds of the tip's Cartesian quantities over [t0, t1] at every instant
   //! (exact twist and its derivative at adaptive nodes, the jerk bounded from the joint pieces);
   //! worst_ratio > 1 when a limit is broken or cannot be proved; with stop_at_violation the scan
-  //! ends at the first such interval.
-  CartesianPeaks certified_peaks(const ThrowTrajectory& tr, double t0, double t1, bool stop_at_violation = false) const;
+  //! ends at the first such interval; the first-level interval holding the time `first` (when
+  //! inside [t0, t1]) is proved before the others.
+  CartesianPeaks certified_peaks(const ThrowTrajectory& tr, double t0, double t1, bool stop_at_violation = false,
+                                 double first = -1) const;
   const ArmLimits& limits() const { return lim_; }
   const PlanOptions& options() const { return opt_; }
 
