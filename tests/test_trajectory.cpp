@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -167,6 +168,56 @@ TEST(JerkProfile, LowerBoundIsBelowEveryCandidateAndReachesTarget) {
     const JointState e = eval_piece(ps.back(), ps.back().dt);
     EXPECT_NEAR(e.q, 0.2 + d, 1e-9);
     EXPECT_NEAR(e.dq, vr, 1e-12);
+  }
+}
+
+// The fastest member of the approach family against a dense independent scan of the family's
+// displacement equation (100,000 samples of the peak velocity, no-cruise members, plus the
+// cruise members), on random limits scaled as the Cartesian slow-down scales them. Near
+// vc = vr the equation has a cusp with a root on each side, a few thousandths apart: a plain
+// 64-cell scan missed that pair in 0.2 % of such cases and chose an approach up to 24 % longer
+// (the first case below).
+TEST(JerkProfile, CandidatesHoldTheFastestMember) {
+  struct Case {
+    double d, vr;
+    JointDynLimits lim;
+  };
+  std::vector<Case> cases{{4.27419155, 1.53878194, {1.68139, 0.308991, 0.981838}},
+                          {0.0440788494, 0.783135723, {1.95106, 7.45896, 2176.29}},
+                          {-0.0371512703, -0.219081181, {2.06717, 5.38912, 8.07576}}};
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> U(0, 1);
+  for (int k = 0; k < 300; ++k) {
+    const double s = 0.05 + U(rng);
+    const JointDynLimits lim{2.175 * s, 15 * s * s, 7500 * s * s * s};
+    cases.push_back({(2 * U(rng) - 1) * (k % 3 == 0 ? 0.05 : 5), (2 * U(rng) - 1) * lim.v, lim});
+  }
+  for (const Case& c : cases) {
+    const auto disp = [&](double v1, double v2) { return (v1 + v2) / 2 * ramp_time(v2 - v1, c.lim.a, c.lim.j); };
+    const auto h = [&](double vc) { return c.d - disp(0, vc) - disp(vc, c.vr); };
+    const auto dur = [&](double vc, double tc) {
+      return ramp_time(vc, c.lim.a, c.lim.j) + tc + ramp_time(c.vr - vc, c.lim.a, c.lim.j);
+    };
+    double best = std::numeric_limits<double>::infinity();
+    for (const double vc : {c.lim.v, -c.lim.v})
+      if (h(vc) / vc >= 0) best = std::min(best, dur(vc, h(vc) / vc));
+    constexpr int kN = 100000;
+    double v0 = -c.lim.v, h0 = h(v0);
+    for (int i = 1; i <= kN; ++i) {
+      const double v1 = -c.lim.v + 2 * c.lim.v * i / kN, h1 = h(v1);
+      if ((h0 < 0) != (h1 < 0) || h1 == 0) {  // bisection to the root of this bracket
+        double lo = v0, hi = v1;
+        for (int it = 0; it < 100; ++it) {
+          const double mid = (lo + hi) / 2;
+          ((h(mid) < 0) == (h0 < 0) ? lo : hi) = mid;
+        }
+        best = std::min(best, dur((lo + hi) / 2, 0));
+      }
+      v0 = v1, h0 = h1;
+    }
+    const auto got = approach_candidates(c.d, c.vr, c.lim);
+    ASSERT_FALSE(got.empty());
+    EXPECT_NEAR(got.front().duration, best, 1e-9 * best) << c.d << " " << c.vr << " " << c.lim.v;
   }
 }
 

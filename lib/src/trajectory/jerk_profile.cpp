@@ -75,44 +75,77 @@ std::vector<ApproachShape> approach_candidates(double d, double vr, const JointD
     const double tc = h(vc) / vc;
     if (tc >= 0) out.push_back({vc, tc, total(vc, tc)});
   }
-  constexpr int kCells = 64;
-  double v0 = -lim.v, h0 = h(v0);
-  for (int i = 1; i <= kCells; ++i) {
-    const double v1 = i == kCells ? lim.v : -lim.v + 2 * lim.v * i / kCells;
-    const double h1 = h(v1);
-    if (h0 == 0) {
-      out.push_back({v0, 0, total(v0, 0)});
-    } else if ((h0 < 0) != (h1 < 0) && h1 != 0) {
-      // Illinois regula falsi: the bracket [lo, hi] keeps the sign change and shrinks to 1e-15
-      // (h is smooth on each side of a ramp's triangle/trapezoid switch; a bisection step
-      // whenever the secant point would not shrink the bracket by half keeps it robust)
-      double lo = v0, hi = v1, hlo = h0, hhi = h1;
-      int side = 0;
-      for (int it = 0; it < 200 && hi - lo > 1e-15 * (1 + std::abs(lo)); ++it) {
-        double mid = (lo * hhi - hi * hlo) / (hhi - hlo);
-        if (!(mid > lo && mid < hi) || it % 4 == 3) mid = (lo + hi) / 2;
-        const double hm = h(mid);
-        if (hm == 0) {
-          lo = hi = mid;
-          hlo = hhi = 0;
-          break;
-        }
-        if ((hm < 0) == (hlo < 0)) {
-          lo = mid, hlo = hm;
-          if (side == -1) hhi /= 2;
-          side = -1;
-        } else {
-          hi = mid, hhi = hm;
-          if (side == 1) hlo /= 2;
-          side = 1;
-        }
+  // the root of h in [lo, hi] (h(lo), h(hi) of opposite signs) to 1e-15: Illinois regula falsi
+  // (h is smooth on each side of a ramp's triangle/trapezoid switch; a bisection step every
+  // fourth iteration keeps it robust)
+  const auto root = [&](double lo, double hi, double hlo, double hhi) {
+    int side = 0;
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * (1 + std::abs(lo)); ++it) {
+      double mid = (lo * hhi - hi * hlo) / (hhi - hlo);
+      if (!(mid > lo && mid < hi) || it % 4 == 3) mid = (lo + hi) / 2;
+      const double hm = h(mid);
+      if (hm == 0) {
+        lo = hi = mid;
+        break;
       }
-      const double vc = std::abs(h(lo)) < std::abs(h(hi)) ? lo : hi;
-      out.push_back({vc, 0, total(vc, 0)});
+      if ((hm < 0) == (hlo < 0)) {
+        lo = mid, hlo = hm;
+        if (side == -1) hhi /= 2;
+        side = -1;
+      } else {
+        hi = mid, hhi = hm;
+        if (side == 1) hlo /= 2;
+        side = 1;
+      }
     }
-    if (i == kCells && h1 == 0) out.push_back({v1, 0, total(v1, 0)});
-    v0 = v1;
-    h0 = h1;
+    const double vc = std::abs(h(lo)) < std::abs(h(hi)) ? lo : hi;
+    out.push_back({vc, 0, total(vc, 0)});
+  };
+  // samples: a uniform grid plus the points where h is not smooth (a cusp at vc = vr and a
+  // kink at vc = 0, where a ramp shrinks to nothing; the triangle/trapezoid switches)
+  constexpr int kGrid = 16;
+  double v[kGrid + 8], hv[kGrid + 8];
+  int kCells = 0;  // samples v[0..kCells]
+  for (int i = 0; i <= kGrid; ++i) v[kCells++] = i == kGrid ? lim.v : -lim.v + 2 * lim.v * i / kGrid;
+  const double sw = std::isinf(lim.j) ? 0 : lim.a * lim.a / lim.j;
+  for (const double x : {0.0, vr, sw, -sw, vr + sw, vr - sw})
+    if (x > -lim.v && x < lim.v) v[kCells++] = x;
+  std::sort(v, v + kCells);
+  kCells = static_cast<int>(std::unique(v, v + kCells) - v) - 1;
+  for (int i = 0; i <= kCells; ++i) {
+    hv[i] = h(v[i]);
+    if (hv[i] == 0) out.push_back({v[i], 0, total(v[i], 0)});
+  }
+  for (int i = 1; i <= kCells; ++i)
+    if (hv[i - 1] != 0 && hv[i] != 0 && (hv[i - 1] < 0) != (hv[i] < 0)) root(v[i - 1], v[i], hv[i - 1], hv[i]);
+  // Two roots between samples of one sign (h touches zero between them): where |h| has a
+  // sampled local minimum, find h's extremum there (golden section on sign * h) and, when it
+  // crosses zero, the root on each side of it.
+  for (int i = 0; i <= kCells; ++i) {
+    const double sg = hv[i] < 0 ? -1 : 1;
+    const bool left_same = i == 0 || (hv[i - 1] != 0 && (hv[i - 1] < 0) == (sg < 0));
+    const bool right_same = i == kCells || (hv[i + 1] != 0 && (hv[i + 1] < 0) == (sg < 0));
+    if (hv[i] == 0 || !left_same || !right_same) continue;
+    if ((i > 0 && std::abs(hv[i - 1]) < std::abs(hv[i])) || (i < kCells && std::abs(hv[i + 1]) < std::abs(hv[i])))
+      continue;  // not a local minimum of |h|
+    double a = v[std::max(i - 1, 0)], b = v[std::min(i + 1, kCells)];
+    constexpr double kPhi = 0.6180339887498949;
+    double x1 = b - kPhi * (b - a), x2 = a + kPhi * (b - a), f1 = sg * h(x1), f2 = sg * h(x2);
+    for (int it = 0; it < 24 && f1 > 0 && f2 > 0; ++it) {  // the bracket shrinks to 1e-5 of a cell
+      if (f1 < f2) {
+        b = x2, x2 = x1, f2 = f1, x1 = b - kPhi * (b - a), f1 = sg * h(x1);
+      } else {
+        a = x1, x1 = x2, f1 = f2, x2 = a + kPhi * (b - a), f2 = sg * h(x2);
+      }
+    }
+    const double xm = f1 <= f2 ? x1 : x2, hm = h(xm);
+    if (hm == 0) {
+      out.push_back({xm, 0, total(xm, 0)});
+    } else if ((hm < 0) != (sg < 0)) {
+      const int l = std::max(i - 1, 0), r = std::min(i + 1, kCells);  // the bracket searched
+      root(v[l], xm, hv[l], hm);
+      root(xm, v[r], hm, hv[r]);
+    }
   }
   std::sort(out.begin(), out.end(),
             [](const ApproachShape& a, const ApproachShape& b) { return a.duration < b.duration; });

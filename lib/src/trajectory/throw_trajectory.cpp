@@ -500,10 +500,15 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
   tr.release_push_time = 0;
   if (vn > 0) {
     const Eigen::Vector3d u = tw.head<3>() / vn;
+    double q[RevoluteChain::kMaxDof], dq[RevoluteChain::kMaxDof], ddq[RevoluteChain::kMaxDof];
+    std::vector<std::size_t> cur(static_cast<std::size_t>(n), 0);
     for (int k = 0; k <= 20; ++k) {
       const double t = tr.t_release + 2.5e-4 * k;
-      const ArmState s = tr.at(t);
-      const double along = tip_.twist_rate(s.q.data(), s.dq.data(), s.ddq.data()).a.dot(u);
+      for (int i = 0; i < n; ++i) {
+        const JointState x = state_at(tr.joints[i], t, cur[i]);
+        q[i] = x.q, dq[i] = x.dq, ddq[i] = x.ddq;
+      }
+      const double along = tip_.twist_rate(q, dq, ddq).a.dot(u);
       tr.release_push = std::max(tr.release_push, along);
       if (along > 0) tr.release_push_time = 2.5e-4 * k;
     }
