@@ -437,10 +437,17 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
         // the ratio falls more slowly than s^p (the release velocity keeps its value): once two
         // trials bound the same order, use the power the two show (secant in log-log)
         double power = last.worst_order;
-        if (order_prev == last.worst_order && s_prev > 0 && r_prev != last.worst_ratio)
-          power = std::clamp(std::log(r_prev / last.worst_ratio) / std::log(s_prev / s), 0.1, power);
+        bool predictable = true;  // the last two trials behave like a time-scaling
+        if (order_prev == last.worst_order && s_prev > 0 && r_prev != last.worst_ratio) {
+          const double p_two = std::log(r_prev / last.worst_ratio) / std::log(s_prev / s);
+          predictable = p_two >= 0.2 && p_two <= power;
+          if (predictable) power = p_two;
+        }
         double next = s * std::pow(kScaleTarget / std::max(last.worst_ratio, 1e-3), 1.0 / power);
-        next = std::max(next, s / 4);  // a joint at a scale of its own may keep the ratio up
+        // Not so (a joint that needs a larger scale of its own to stay within its position
+        // limits, a binding instant that moved): bisect, or step down by 10 % while nothing passes.
+        if (!predictable) next = lo > 0 ? (lo + hi) / 2 : 0.9 * std::min(s, hi);
+        next = std::max(next, s / 4);
         // just over a limit with nothing passing yet: small steps, the ratio need not fall
         // monotonically (a braking slowed down far enough can raise the tip's speed again)
         if (lo == 0 && last.worst_ratio < 1.02) next = std::max(next, 0.97 * s);
