@@ -433,6 +433,25 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
       int order_prev = 0;
       ThrowTrajectory best;
       JointApproaches best_app;
+      // builds and proves the phase at scale x (a violation ends the proof; the instant at the
+      // fraction rel of the phase, when rel >= 0, is proved first); a pass is kept in kept,
+      // best, best_app
+      struct Attempt {
+        CartesianPeaks pk;
+        double t0, duration;  // the trial's phase
+      };
+      const auto attempt = [&](double x, double rel) {
+        JointApproaches ta = approach ? plan_approaches(lim_, start, q_r, dq_r, x) : JointApproaches{};
+        ThrowTrajectory t = build(lim_, opt_, start, q_r, dq_r, approach ? ta : approaches, approach ? sb : x);
+        const double t0 = approach ? 0 : t.t_release, duration = approach ? t.t_release : t.t_end - t.t_release;
+        Attempt at{phase(t, approach, true, rel >= 0 ? t0 + rel * duration : -1), t0, duration};
+        if (at.pk.worst_ratio <= kRatioMax) {
+          kept = at.pk;
+          best = std::move(t);
+          if (approach) best_app = std::move(ta);
+        }
+        return at;
+      };
       for (int k = 0; k < 60; ++k) {
         // the ratio falls more slowly than s^p (the release velocity keeps its value): once two
         // trials bound the same order, use the power the two show (secant in log-log)
@@ -456,25 +475,30 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
         next = std::max(next, 1.0 / 64);
         s_prev = s, r_prev = last.worst_ratio, order_prev = last.worst_order;
         s = next;
-        JointApproaches trial_app = approach ? plan_approaches(lim_, start, q_r, dq_r, s) : JointApproaches{};
-        ThrowTrajectory trial = build(lim_, opt_, start, q_r, dq_r, approach ? trial_app : approaches, approach ? sb : s);
-        // where the last trial was worst, mapped to the new phase's duration, is proved first
-        // and a violation there ends the trial early
-        const double t0_old = approach ? 0 : t_phase0, t0_new = approach ? 0 : trial.t_release;
-        const double d_new = approach ? trial.t_release : trial.t_end - trial.t_release;
-        const double first = t0_new + (last.t_worst - t0_old) / d_phase * d_new;
-        d_phase = d_new, t_phase0 = t0_new;
-        last = phase(trial, approach, true, first);
+        // where the last trial was worst, mapped in proportion to the new phase, is proved
+        // first: a violation there ends the trial early
+        const Attempt at = attempt(s, (last.t_worst - t_phase0) / d_phase);
+        t_phase0 = at.t0, d_phase = at.duration;
+        last = at.pk;
         if (last.worst_ratio <= kRatioMax) {
           lo = s;
-          kept = last;
-          best = std::move(trial);
-          if (approach) best_app = std::move(trial_app);
-          if (last.worst_ratio >= 1 - kScaleTol * last.worst_order) break;  // within 0.5 % of the scale that binds
+          if (last.worst_ratio >= 1 - kScaleTol * last.worst_order) break;  // within 1 % of the scale that binds
         } else {
           hi = s;
         }
         if (lo > 0 && hi - lo <= kScaleTol * hi) break;
+      }
+      if (lo == 0) {
+        // The worst ratio need not fall as the scale does (slow final ramps can overshoot the
+        // release speed, a joint may need a larger scale of its own): sweep down from the top
+        // in 7 % steps, then bisect between the first passing scale and the failing one above.
+        double up = 1;
+        for (double x = 0.93; x > 1.0 / 64 && lo == 0; up = x, x *= 0.93)
+          if (attempt(x, -1).pk.worst_ratio <= kRatioMax) lo = x, hi = up;
+        for (int k = 0; lo > 0 && k < 8 && hi - lo > kScaleTol * hi; ++k) {
+          const double mid = (lo + hi) / 2;
+          (attempt(mid, -1).pk.worst_ratio <= kRatioMax ? lo : hi) = mid;
+        }
       }
       if (lo == 0)
         throw no_solution(std::string("the tip's Cartesian limits cannot be met during the ") +
