@@ -10,9 +10,10 @@
 //   acceleration  <= (|A_a| + |A_b| + JB H) / 2          (|A| is JB-Lipschitz from both ends)
 //   speed         <= max(|V_a|, |V_b|, |V_a + A_a H/2| + JB H^2/8, |V_b - A_b H/2| + JB H^2/8)
 // (each half of the interval from its nearer node by Taylor's theorem; |V_a + A_a s| + JB s^2/2
-// is convex in s, so its maximum over [0, H/2] is at an end). An interval whose bounds do not
-// all hold is halved, down to a minimum width; a node whose own exact value breaks a limit
-// ends the halving there (a real violation).
+// is convex in s, so its maximum over [0, H/2] is at an end); with constant joint jerks also the
+// third-order versions with j and S. An interval whose bounds do not all hold is cut (at a
+// piece boundary) or halved, down to a minimum width; a node whose own exact value breaks a
+// limit ends the halving there (a real violation).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -25,8 +26,9 @@ namespace throwkit::trajectory {
 namespace {
 
 constexpr double kRatioMax = 1 + kLimitRelSlack;
-// The scale search accepts a proof whose worst ratio is within 0.5 % per derivative order of a
-// limit; bounds that close are tightened down to intervals of kTightStep [s].
+// The scale search keeps a proof whose worst ratio is within 1 % per derivative order of a limit,
+// so that ratio must be close to the trajectory's own: bounds within 5 % of a limit and more than
+// 0.1 % above the node values are tightened down to intervals of kTightStep [s].
 constexpr double kTight = 0.95;
 constexpr double kTightStep = 2e-3;
 
