@@ -25,7 +25,7 @@ namespace throwkit::trajectory {
 
 namespace {
 
-constexpr double kRatioMax = 1 + kLimitRelSlack;
+constexpr double kRatioMax = kLimitRatioMax;
 // The scale search keeps a proof whose worst ratio is within 1 % per derivative order of a limit,
 // so that ratio must be close to the trajectory's own: bounds within 5 % of a limit and more than
 // 0.1 % above the node values are tightened down to intervals of kTightStep [s].
@@ -56,10 +56,7 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
   double d1[RevoluteChain::kMaxDof], d2[RevoluteChain::kMaxDof], d3[RevoluteChain::kMaxDof];
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, RevoluteChain::kMaxDof, 1> x(n);
   const auto eval = [&](double t) {
-    for (int i = 0; i < n; ++i) {
-      const JointState s = state_at(tr.joints[i], t, cur[i]);
-      q[i] = s.q, dq[i] = s.dq, ddq[i] = s.ddq;
-    }
+    tr.state(t, cur.data(), q, dq, ddq);
     Node nd;
     nd.t = t;
     nd.m = tip_.at(q, dq, ddq, nullptr, &nd.J);

@@ -28,7 +28,7 @@ Error no_solution(const std::string& m) { return Error(Exit::no_solution, m); }
 
 // A Cartesian quantity over its limit by no more than the shared slack still holds: a release
 // twist at the cap, accepted by the query's checker, must be accepted here too.
-constexpr double kRatioMax = 1 + kLimitRelSlack;
+constexpr double kRatioMax = kLimitRatioMax;
 
 // The Cartesian time-scaling search: a trial aims at this worst ratio, and a passing scale is
 // kept once its worst ratio is within kScaleTol per derivative order of the limit (or the bracket
@@ -92,6 +92,13 @@ ArmState ThrowTrajectory::at(double t) const {
   return s;
 }
 
+void ThrowTrajectory::state(double t, std::size_t* cursor, double* q, double* dq, double* ddq) const {
+  for (int i = 0; i < dof(); ++i) {
+    const JointState x = state_at(joints[i], t, cursor[i]);
+    q[i] = x.q, dq[i] = x.dq, ddq[i] = x.ddq;
+  }
+}
+
 Planner::Planner(const RevoluteChain& chain, ArmLimits limits, PlanOptions options)
     : chain_(chain), tip_(chain), lim_(std::move(limits)), opt_(options) {
   const int n = chain_.dof();
@@ -118,15 +125,11 @@ CartesianPeaks Planner::cartesian_peaks(const ThrowTrajectory& tr, double t0, do
   std::vector<std::size_t> cur(n, 0);
   Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, n);
   Eigen::Vector3d p;
-  double q[RevoluteChain::kMaxDof], dq[RevoluteChain::kMaxDof];
+  double q[RevoluteChain::kMaxDof], dq[RevoluteChain::kMaxDof], ddq[RevoluteChain::kMaxDof];
   // a ring of the last three twists for central differences
   Eigen::Matrix<double, 6, 1> tw[3];
   const auto twist = [&](double t) {
-    for (int i = 0; i < n; ++i) {
-      const JointState x = state_at(tr.joints[i], t, cur[i]);
-      q[i] = x.q;
-      dq[i] = x.dq;
-    }
+    tr.state(t, cur.data(), q, dq, ddq);
     chain_.jacobian(q, p, J);
     return Eigen::Matrix<double, 6, 1>(J * Eigen::Map<const Eigen::VectorXd>(dq, n));
   };
@@ -408,23 +411,13 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
       return approach ? certified_peaks(t, 0, t.t_release, stop, first)
                       : certified_peaks(t, t.t_release, t.t_end, stop, first);
     };
-    double sa = 1, sb = 1;
+    // the approach is searched first with the braking at scale 1, then the braking
     for (const bool approach : {true, false}) {
       CartesianPeaks& kept = approach ? peaks_app : peaks_brk;  // the passing proof
       CartesianPeaks last = phase(tr, approach);
       if (last.worst_ratio <= kRatioMax) {
         kept = last;
         continue;
-      }
-      if (!approach && brake_scale > 0 && brake_scale < 1) {  // the caller's braking scale first
-        ThrowTrajectory given = build(lim_, opt_, start, q_r, dq_r, approaches, brake_scale);
-        const CartesianPeaks at_given = phase(given, false);
-        if (at_given.worst_ratio <= kRatioMax) {
-          kept = at_given;
-          sb = brake_scale;
-          tr = std::move(given);
-          continue;
-        }
       }
       double lo = 0, hi = 1, s = 1;  // lo passes (0: none yet), hi fails
       double t_phase0 = approach ? 0 : tr.t_release;  // the last trial's phase: start, duration
@@ -442,7 +435,7 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
       };
       const auto attempt = [&](double x, double rel) {
         JointApproaches ta = approach ? plan_approaches(lim_, start, q_r, dq_r, x) : JointApproaches{};
-        ThrowTrajectory t = build(lim_, opt_, start, q_r, dq_r, approach ? ta : approaches, approach ? sb : x);
+        ThrowTrajectory t = build(lim_, opt_, start, q_r, dq_r, approach ? ta : approaches, approach ? 1 : x);
         const double t0 = approach ? 0 : t.t_release, duration = approach ? t.t_release : t.t_end - t.t_release;
         Attempt at{phase(t, approach, true, rel >= 0 ? t0 + rel * duration : -1), t0, duration};
         if (at.pk.worst_ratio <= kRatioMax) {
@@ -452,7 +445,11 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
         }
         return at;
       };
-      for (int k = 0; k < 60; ++k) {
+      // the caller's braking scale first
+      const bool given = !approach && brake_scale > 0 && brake_scale < 1 &&
+                         attempt(brake_scale, -1).pk.worst_ratio <= kRatioMax;
+      if (given) lo = brake_scale;
+      for (int k = 0; k < 60 && !given; ++k) {
         // the ratio falls more slowly than s^p (the release velocity keeps its value): once two
         // trials bound the same order, use the power the two show (secant in log-log)
         double power = last.worst_order;
@@ -503,7 +500,6 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
       if (lo == 0)
         throw no_solution(std::string("the tip's Cartesian limits cannot be met during the ") +
                           (approach ? "approach" : "braking") + " even slowed down 64 times");
-      (approach ? sa : sb) = lo;
       tr = std::move(best);
       if (approach) approaches = std::move(best_app);
     }
@@ -534,11 +530,7 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
     double q[RevoluteChain::kMaxDof], dq[RevoluteChain::kMaxDof], ddq[RevoluteChain::kMaxDof];
     std::vector<std::size_t> cur(static_cast<std::size_t>(n), 0);
     for (int k = 0; k <= 20; ++k) {
-      const double t = tr.t_release + 2.5e-4 * k;
-      for (int i = 0; i < n; ++i) {
-        const JointState x = state_at(tr.joints[i], t, cur[i]);
-        q[i] = x.q, dq[i] = x.dq, ddq[i] = x.ddq;
-      }
+      tr.state(tr.t_release + 2.5e-4 * k, cur.data(), q, dq, ddq);
       const double along = tip_.twist_rate(q, dq, ddq).a.dot(u);
       tr.release_push = std::max(tr.release_push, along);
       if (along > 0) tr.release_push_time = 2.5e-4 * k;

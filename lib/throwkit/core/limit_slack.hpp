@@ -7,6 +7,8 @@
 namespace throwkit {
 
 constexpr double kLimitRelSlack = 1e-9;
+//! The largest value / limit ratio that counts as held.
+constexpr double kLimitRatioMax = 1 + kLimitRelSlack;
 
 //! |value| within `limit` up to the shared relative slack (false for NaN).
 inline bool within_limit(double value, double limit) {

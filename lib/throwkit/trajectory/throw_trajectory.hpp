@@ -76,6 +76,9 @@ struct ThrowTrajectory {
   int dof() const { return static_cast<int>(joints.size()); }
   //! Joint positions, velocities and accelerations at time t (t < 0 = start, t > t_end = rest).
   ArmState at(double t) const;
+  //! The same into arrays of dof() entries, without allocation; cursor (dof() entries, any
+  //! start) makes calls in increasing t cheap.
+  void state(double t, std::size_t* cursor, double* q, double* dq, double* ddq) const;
 };
 
 //! Plans throws for one arm. Immutable; share between threads.
