@@ -1,6 +1,6 @@
 // The pieces several areas share, each written once: the strict number parser, the thread
 // pool, number formatting, ballistic flight time, radial distance, the row writer, the output
-// pair, ValueError.
+// pair, ValueError, the bracketed maximum search.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "throwkit/core/bracket_max.hpp"
 #include "throwkit/core/format.hpp"
 #include "throwkit/core/parse_number.hpp"
 #include "throwkit/core/thread_pool.hpp"
@@ -136,4 +137,34 @@ TEST(ValueError, CarriesItsFieldAndExit2) {
     EXPECT_EQ(e.code(), Exit::usage);
     EXPECT_EQ(dynamic_cast<const ValueError&>(e).field(), "dt");
   }
+}
+
+TEST(BracketMax, SmoothKinkFlatAndStop) {
+  int calls = 0;
+  // smooth: a few parabolic steps land on the vertex
+  const auto smooth = [&](double x) { ++calls; return -(x - 0.3) * (x - 0.3) * (1 + x); };
+  Bracket b{-1, 0, 1, smooth(-1), smooth(0), smooth(1)};
+  calls = 0;
+  narrow_to_max(b, smooth, 1e-9, 60, [](double) { return false; });
+  const double vertex = 0.3;  // -(x - 0.3)^2 (1 + x) <= 0 on (-1, 1]
+  EXPECT_NEAR(b.xb, vertex, 1e-6);
+  EXPECT_LT(calls, 25);
+  // a kink: the parabola keeps landing on one side, golden-section steps close in on it
+  const auto kink = [&](double x) { ++calls; return -std::abs(x - 0.123) - (x > 0.123 ? 3 * (x - 0.123) : 0); };
+  b = {-1, 0, 1, kink(-1), kink(0), kink(1)};
+  calls = 0;
+  narrow_to_max(b, kink, 1e-6, 100, [](double) { return false; });
+  EXPECT_NEAR(b.xb, 0.123, 1e-6);
+  EXPECT_LT(calls, 60);
+  // flat: nothing to narrow
+  calls = 0;
+  const auto flat = [&](double) { ++calls; return 2.0; };
+  b = {0, 1, 2, 2, 2, 2};
+  narrow_to_max(b, flat, 1e-9, 60, [](double) { return false; });
+  EXPECT_EQ(calls, 0);
+  // the stop predicate ends the search at the first value that meets it
+  b = {-1, 0, 1, smooth(-1), smooth(0), smooth(1)};
+  narrow_to_max(b, smooth, 1e-12, 60, [](double fb) { return fb > -0.05; });
+  EXPECT_GT(b.fb, -0.05);
+  EXPECT_GT(std::abs(b.xb - vertex), 1e-9);  // stopped before converging
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "throwkit/core/bracket_max.hpp"
+
 namespace throwkit::trajectory {
 
 JointState eval_piece(const Piece& p, double s) {
@@ -108,7 +110,9 @@ std::vector<ApproachShape> approach_candidates(double d, double vr, const JointD
   int kCells = 0;  // samples v[0..kCells]
   for (int i = 0; i <= kGrid; ++i) v[kCells++] = i == kGrid ? lim.v : -lim.v + 2 * lim.v * i / kGrid;
   const double sw = std::isinf(lim.j) ? 0 : lim.a * lim.a / lim.j;
-  for (const double x : {0.0, vr, sw, -sw, vr + sw, vr - sw})
+  const double kinks[] = {0.0, vr, sw, -sw, vr + sw, vr - sw};
+  const auto kink = [&](double x) { return std::find(std::begin(kinks), std::end(kinks), x) != std::end(kinks); };
+  for (const double x : kinks)
     if (x > -lim.v && x < lim.v) v[kCells++] = x;
   std::sort(v, v + kCells);
   kCells = static_cast<int>(std::unique(v, v + kCells) - v) - 1;
@@ -119,8 +123,8 @@ std::vector<ApproachShape> approach_candidates(double d, double vr, const JointD
   for (int i = 1; i <= kCells; ++i)
     if (hv[i - 1] != 0 && hv[i] != 0 && (hv[i - 1] < 0) != (hv[i] < 0)) root(v[i - 1], v[i], hv[i - 1], hv[i]);
   // Two roots between samples of one sign (h touches zero between them): where |h| has a
-  // sampled local minimum, find h's extremum there (golden section on sign * h) and, when it
-  // crosses zero, the root on each side of it.
+  // sampled local minimum, find h's extremum there (the maximum of -sign * h, to 1e-5 of the
+  // bracket, stopping once it crosses zero) and, when it crosses zero, the root on each side.
   for (int i = 0; i <= kCells; ++i) {
     const double sg = hv[i] < 0 ? -1 : 1;
     const bool left_same = i == 0 || (hv[i - 1] != 0 && (hv[i - 1] < 0) == (sg < 0));
@@ -128,23 +132,32 @@ std::vector<ApproachShape> approach_candidates(double d, double vr, const JointD
     if (hv[i] == 0 || !left_same || !right_same) continue;
     if ((i > 0 && std::abs(hv[i - 1]) < std::abs(hv[i])) || (i < kCells && std::abs(hv[i + 1]) < std::abs(hv[i])))
       continue;  // not a local minimum of |h|
-    double a = v[std::max(i - 1, 0)], b = v[std::min(i + 1, kCells)];
-    constexpr double kPhi = 0.6180339887498949;
-    double x1 = b - kPhi * (b - a), x2 = a + kPhi * (b - a), f1 = sg * h(x1), f2 = sg * h(x2);
-    for (int it = 0; it < 24 && f1 > 0 && f2 > 0; ++it) {  // the bracket shrinks to 1e-5 of a cell
-      if (f1 < f2) {
-        b = x2, x2 = x1, f2 = f1, x1 = b - kPhi * (b - a), f1 = sg * h(x1);
-      } else {
-        a = x1, x1 = x2, f1 = f2, x2 = a + kPhi * (b - a), f2 = sg * h(x2);
+    const int l = std::max(i - 1, 0), r = std::min(i + 1, kCells);  // the bracket searched
+    const auto g = [&](double x) { return -sg * h(x); };  // its maximum is where |h| is smallest
+    const auto search = [&](Bracket b, double lo, double hlo, double hi, double hhi) {
+      narrow_to_max(b, g, 1e-5 * (v[r] - v[l]), 60, [](double fb) { return fb >= 0; });
+      const double xm = b.xb, hm = -sg * b.fb;
+      if (hm == 0) {
+        out.push_back({xm, 0, total(xm, 0)});
+      } else if ((hm < 0) != (sg < 0)) {
+        root(lo, xm, hlo, hm);
+        root(xm, hi, hm, hhi);
       }
-    }
-    const double xm = f1 <= f2 ? x1 : x2, hm = h(xm);
-    if (hm == 0) {
-      out.push_back({xm, 0, total(xm, 0)});
-    } else if ((hm < 0) != (sg < 0)) {
-      const int l = std::max(i - 1, 0), r = std::min(i + 1, kCells);  // the bracket searched
-      root(v[l], xm, hv[l], hm);
-      root(xm, v[r], hm, hv[r]);
+    };
+    if (l == i || r == i || kink(v[i])) {
+      // h is smooth on each side of a kink: look on the sides (inside the range) where |h| still
+      // falls next to the sample (none: the sample itself is the extremum, of h's sign there)
+      const double dx = 1e-5 * (v[r] - v[l]), gi = -sg * hv[i];
+      if (l < i) {
+        const double gl = g(v[i] - dx);
+        if (gl >= gi) search({v[l], v[i] - dx, v[i], -sg * hv[l], gl, gi}, v[l], hv[l], v[i], hv[i]);
+      }
+      if (r > i) {
+        const double gr = g(v[i] + dx);
+        if (gr >= gi) search({v[i], v[i] + dx, v[r], gi, gr, -sg * hv[r]}, v[i], hv[i], v[r], hv[r]);
+      }
+    } else {
+      search({v[l], v[i], v[r], -sg * hv[l], -sg * hv[i], -sg * hv[r]}, v[l], hv[l], v[r], hv[r]);
     }
   }
   std::sort(out.begin(), out.end(),
