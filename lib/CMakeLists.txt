@@ -72,6 +72,7 @@ add_library(throwkit SHARED
   src/flip/flipset_schema.cpp
   # trajectory
   src/trajectory/cartesian_certificate.cpp
+  src/trajectory/peak_search.cpp
   src/trajectory/hand_roll.cpp
   src/trajectory/jerk_profile.cpp
   src/trajectory/throw_trajectory.cpp

@@ -17,6 +17,7 @@
 #include "panda_ready.hpp"
 
 #include "throwkit/core/error.hpp"
+#include "throwkit/core/limit_slack.hpp"
 #include "throwkit/io/tkb.hpp"
 #include <Eigen/Geometry>
 
@@ -168,6 +169,30 @@ TEST(JerkProfile, LowerBoundIsBelowEveryCandidateAndReachesTarget) {
     const JointState e = eval_piece(ps.back(), ps.back().dt);
     EXPECT_NEAR(e.q, 0.2 + d, 1e-9);
     EXPECT_NEAR(e.dq, vr, 1e-12);
+  }
+}
+
+// The closed-form lower bound against the family's own root search with an infinite jerk
+// limit (the same motions with instant ramps).
+TEST(JerkProfile, LowerBoundIsTheFamilyWithInstantRamps) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> U(0, 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 20000; ++k) {
+    const double s = 0.05 + U(rng), v = 2.175 * s, a = 15 * s * s;
+    const double d = (2 * U(rng) - 1) * (k % 3 == 0 ? 0.05 : 5);
+    double vr = (2 * U(rng) - 1) * v;
+    if (k % 50 == 0) vr = 0;                                          // kinks at 0 and vr coincide
+    const double dd = k % 37 == 0 ? vr * std::abs(vr) / (2 * a) : d;  // h flat and zero between them
+    const auto c = approach_candidates(dd, vr, {v, a, inf});
+    ASSERT_FALSE(c.empty());
+    const double lb = approach_lower_bound(dd, vr, v, a);
+    if (dd != d) {  // one ramp straight to vr covers d: |vr| / A exactly; the root search lands near it
+      EXPECT_NEAR(lb, std::abs(vr) / a, 1e-12 * (1 + std::abs(vr) / a));
+      EXPECT_NEAR(c.front().duration, lb, 1e-7 * lb);
+    } else {
+      EXPECT_NEAR(lb, c.front().duration, 1e-9 * c.front().duration) << dd << " " << vr << " " << v << " " << a;
+    }
   }
 }
 
@@ -428,6 +453,49 @@ TEST(Trajectory, ProvedCartesianBoundsHoldBetweenNodes) {
   EXPECT_GE(planned, 6);
   std::printf("largest sampled speed or acceleration / limit: %.4f over %d trajectories\n", closest, planned);
   EXPECT_GT(closest, 0.98);  // the time-scaling stops near a binding limit, not far below it
+}
+
+// The scale search steers on peak_near: every value it returns is attained (the exact motion at
+// its instant gives it back; on a trajectory that passes the proof it never exceeds the proved
+// bound) and is a local maximum to the search's 2 ms (an end of the phase aside). It need not be
+// the phase's worst (a narrow peak between the first grid's points, or one of several peaks near
+// the limit once scaled): the proof that ends the search then fails there and the steering goes
+// on from the proof's worst instant.
+TEST(Trajectory, PeakNearIsAnAttainedLocalPeak) {
+  PlanOptions joint_only;
+  joint_only.cartesian = false;
+  const Planner scaled(arm().chain, arm().lim, PlanOptions{}), unscaled(arm().chain, arm().lim, joint_only);
+  const TipMotionModel tip(arm().chain);
+  const ArmLimits& L = arm().lim;
+  int checked = 0;
+  for (const Release& r0 : random_releases(24, 47)) {
+    for (const Planner* planner : {&scaled, &unscaled}) {
+      ThrowTrajectory tr;
+      try {
+        tr = planner->plan(ready(), r0.q, r0.dq * 0.5);
+      } catch (const Error&) {
+        continue;
+      }
+      ++checked;
+      const auto ratio_at = [&](double t) {
+        const ArmState x = tr.at(t);
+        const TipMotion m = tip.twist_rate(x.q.data(), x.dq.data(), x.ddq.data());
+        return std::max({m.v.norm() / L.cart_v, m.w.norm() / L.rot_v, m.a.norm() / L.cart_a, m.dw.norm() / L.rot_a});
+      };
+      const CartesianPeaks p = planner->peak_near(tr, 0, tr.t_release, -1, 0.03 * tr.t_release, false);
+      EXPECT_NEAR(p.worst_ratio, ratio_at(p.t_worst), 1e-12 * p.worst_ratio);
+      for (const double dt : {-2e-3, -1e-3, 1e-3, 2e-3}) {
+        const double t = p.t_worst + dt;
+        if (t >= 0 && t <= tr.t_release) EXPECT_LE(ratio_at(t), p.worst_ratio * (1 + 1e-4)) << t;
+      }
+      if (planner == &scaled) {
+        const CartesianPeaks proved = planner->certified_peaks(tr, 0, tr.t_release);  // passes: upper bounds
+        ASSERT_LE(proved.worst_ratio, kLimitRatioMax);
+        EXPECT_LE(p.worst_ratio, proved.worst_ratio * (1 + 1e-12));
+      }
+    }
+  }
+  EXPECT_GE(checked, 24);
 }
 
 TEST(Trajectory, ReleaseDelayAndTimeGrid) {

@@ -31,6 +31,10 @@ constexpr double kRatioMax = kLimitRatioMax;
 // 0.1 % above the node values are tightened down to intervals of kTightStep [s].
 constexpr double kTight = 0.95;
 constexpr double kTightStep = 2e-3;
+// The proof's steps double while an interval is proved without cutting and its bounds stay below
+// this ratio (far from every limit), up to kMaxStepGrowth times cert_step.
+constexpr double kGrowBelow = 0.8;
+constexpr double kMaxStepGrowth = 4;
 
 struct Node {
   double t = 0;
@@ -51,18 +55,21 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
   CartesianPeaks pk;
   const int n = tr.dof();
   if (!(t1 > t0)) return pk;
-  std::vector<std::size_t> cur(n, 0), bcur(n, 0);
+  std::size_t cur[RevoluteChain::kMaxDof] = {}, bcur[RevoluteChain::kMaxDof] = {};
   double q[RevoluteChain::kMaxDof], dq[RevoluteChain::kMaxDof], ddq[RevoluteChain::kMaxDof];
   double d1[RevoluteChain::kMaxDof], d2[RevoluteChain::kMaxDof], d3[RevoluteChain::kMaxDof];
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, RevoluteChain::kMaxDof, 1> x(n);
   const auto eval = [&](double t) {
-    tr.state(t, cur.data(), q, dq, ddq);
+    tr.state(t, cur, q, dq, ddq);
     Node nd;
     nd.t = t;
     nd.m = tip_.at(q, dq, ddq, nullptr, &nd.J);
     return nd;
   };
   bool violated = false;
+  double seen = 0;      // the largest exact node ratio so far
+  bool split = false;   // an interval was cut or halved (since the flag was last cleared)
+  double accepted = 0;  // the bound ratio of the last interval accepted
   const auto note = [&](double t, double value, double limit, int order) {
     const double r = ratio(value, limit);
     if (r > pk.worst_ratio) pk.worst_ratio = r, pk.t_worst = t, pk.worst_order = order;
@@ -140,21 +147,30 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
     const double node_r =
         std::max({ratio(nv, lim_.cart_v), ratio(nw, lim_.rot_v), ratio(na, lim_.cart_a), ratio(ndw, lim_.rot_a),
                   ratio(node_jl, lim_.cart_j), ratio(node_jw, lim_.rot_j)});
+    seen = std::max(seen, node_r);
     if (node_r > kRatioMax) {
       violated = true;
-      note(tm, nv, lim_.cart_v, 1);
-      note(tm, nw, lim_.rot_v, 1);
-      note(tm, na, lim_.cart_a, 2);
-      note(tm, ndw, lim_.rot_a, 2);
-      note(tm, node_jl, lim_.cart_j, 3);
-      note(tm, node_jw, lim_.rot_j, 3);
+      // at the node that breaks the limit more (where the scale search looks next)
+      const auto worst_at = [&](const Node& nd, double jl, double jw) {
+        return std::max({ratio(nd.m.v.norm(), lim_.cart_v), ratio(nd.m.w.norm(), lim_.rot_v),
+                         ratio(nd.m.a.norm(), lim_.cart_a), ratio(nd.m.dw.norm(), lim_.rot_a), ratio(jl, lim_.cart_j),
+                         ratio(jw, lim_.rot_j)});
+      };
+      const double tn = worst_at(a, jla.norm(), jwa.norm()) >= worst_at(b, jlb.norm(), jwb.norm()) ? a.t : b.t;
+      note(tn, nv, lim_.cart_v, 1);
+      note(tn, nw, lim_.rot_v, 1);
+      note(tn, na, lim_.cart_a, 2);
+      note(tn, ndw, lim_.rot_a, 2);
+      note(tn, node_jl, lim_.cart_j, 3);
+      note(tn, node_jw, lim_.rot_j, 3);
       return !stop_at_violation;
     }
     // Refine where the bound fails, and also (down to kTightStep) where it passes within
     // kTight of a limit while the nodes are further away: the scale search stops at a bound
     // that close to a limit, which must then be close to the trajectory's own values.
-    const bool fails = r > kRatioMax, loose = r > kTight && r > node_r + 1e-3 && H > kTightStep;
+    const bool fails = r > kRatioMax, loose = r > kTight && r > seen + 1e-3 && H > kTightStep;
     if (fails || loose) {
+      split = true;
       if (cut > a.t && cut < b.t) {  // first make the joint jerks constant on each part
         const Node mid = eval(cut);
         return self(a, mid, self) && self(mid, b, self);
@@ -165,6 +181,7 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
       }
       violated = violated || fails;  // cannot be proved at the narrowest width
     }
+    accepted = r;
     pk.v = std::max(pk.v, v), pk.w = std::max(pk.w, w), pk.a = std::max(pk.a, acc);
     pk.dw = std::max(pk.dw, dw), pk.j = std::max(pk.j, jb.linear), pk.ddw = std::max(pk.ddw, jb.angular);
     note(tm, v, lim_.cart_v, 1);
@@ -175,23 +192,39 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
     note(tm, jb.angular, lim_.rot_j, 3);
     return !(violated && stop_at_violation);
   };
-  // first nodes at most cert_step apart; piece boundaries are added where a proof needs them
-  const long steps = std::max(1L, static_cast<long>(std::ceil((t1 - t0) / opt_.cert_step - 1e-9)));
-  const auto grid = [&](long k) {
-    return k == steps ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(steps);
-  };
-  // the grid interval holding `first` is proved first: a violation there ends a stopping scan
-  // at once (the scale search passes where the previous trial was worst)
-  long k_first = -1;
+  // The interval of width cert_step around `first` is proved first: a violation there ends a
+  // stopping proof at once (the scale search passes where the previous trial was worst).
+  const double w0 = std::min(opt_.cert_step, t1 - t0);
+  double f0 = t0, f1 = t0;  // that interval ([t0, t0]: none)
+  Node n0, n1;
   if (first >= t0 && first <= t1) {
-    k_first = std::min(steps - 1, static_cast<long>((first - t0) / (t1 - t0) * static_cast<double>(steps)));
-    if (!check(eval(grid(k_first)), eval(grid(k_first + 1)), check)) return pk;
+    f0 = std::clamp(first - w0 / 2, t0, t1 - w0), f1 = f0 + w0;
+    n0 = eval(f0), n1 = eval(f1);
+    if (!check(n0, n1, check)) return pk;
   }
-  Node a = eval(t0);
-  for (long k = 1; k <= steps; ++k) {
-    const Node b = eval(grid(k));
-    if (k - 1 != k_first && !check(a, b, check)) break;
-    a = b;
+  // The rest from t0 to t1: steps of cert_step that double (up to kMaxStepGrowth times) while
+  // an interval is proved at once with room to spare, and fall back when one needs cutting.
+  const auto sweep = [&](Node a, double end, const Node* end_node) {
+    double step = opt_.cert_step;
+    while (a.t < end) {
+      double tb = std::min(end, a.t + step);
+      if (end - tb < step / 4) tb = end;  // no sliver at the end
+      const Node b = tb == end && end_node ? *end_node : eval(tb);
+      split = false;
+      if (!check(a, b, check)) return false;
+      if (split)
+        step = opt_.cert_step;
+      else if (accepted < kGrowBelow)
+        step = std::min(2 * step, kMaxStepGrowth * opt_.cert_step);
+      a = b;
+    }
+    return true;
+  };
+  if (f1 > f0) {
+    if (f0 > t0 && !sweep(eval(t0), f0, &n0)) return pk;
+    if (f1 < t1) sweep(n1, t1, nullptr);
+  } else {
+    sweep(eval(t0), t1, nullptr);
   }
   return pk;
 }

@@ -166,8 +166,35 @@ std::vector<ApproachShape> approach_candidates(double d, double vr, const JointD
 }
 
 double approach_lower_bound(double d, double vr, double v_max, double a_max) {
-  const auto c = approach_candidates(d, vr, {v_max, a_max, std::numeric_limits<double>::infinity()});
-  return c.empty() ? 0 : c.front().duration;
+  // The same family with instant ramps, in closed form: a ramp from v1 to v2 then moves
+  // (v1 + v2) |v2 - v1| / (2A), so with s1 = sign(vc) and s2 = sign(vr - vc) the displacement
+  // equation h(vc) = d - [vc |vc| + (vc + vr) |vr - vc|] / (2A) reads
+  // d - [(s1 - s2) vc^2 + s2 vr^2] / (2A) = 0 between its kinks at 0 and vr.
+  const double A = a_max;
+  const auto duration = [&](double vc, double cruise) { return (std::abs(vc) + std::abs(vr - vc)) / A + cruise; };
+  const auto disp = [&](double vc) { return (vc * std::abs(vc) + (vc + vr) * std::abs(vr - vc)) / (2 * A); };
+  double best = std::numeric_limits<double>::infinity();
+  for (const double vc : {v_max, -v_max}) {  // cruising at a velocity limit
+    const double cruise = (d - disp(vc)) / vc;
+    if (cruise >= 0) best = std::min(best, duration(vc, cruise));
+  }
+  const double k0 = std::min(0.0, vr), k1 = std::max(0.0, vr);
+  const double bounds[4] = {-v_max, std::clamp(k0, -v_max, v_max), std::clamp(k1, -v_max, v_max), v_max};
+  for (int r = 0; r < 3; ++r) {
+    const double lo = bounds[r], hi = bounds[r + 1];
+    if (!(hi > lo)) continue;
+    const double mid = (lo + hi) / 2, s1 = mid < 0 ? -1 : 1, s2 = vr - mid < 0 ? -1 : 1;
+    if (s1 == s2) {  // h is constant here: every vc is a root when it is zero
+      if (std::abs(d - s2 * vr * vr / (2 * A)) <= 1e-15 * (std::abs(d) + vr * vr / (2 * A)))
+        best = std::min(best, duration(mid, 0));
+      continue;
+    }
+    const double vc2 = (2 * A * d - s2 * vr * vr) / (s1 - s2);
+    if (vc2 < 0) continue;
+    const double vc = s1 * std::sqrt(vc2);
+    if (vc >= lo && vc <= hi) best = std::min(best, duration(vc, 0));
+  }
+  return std::isfinite(best) ? best : 0;
 }
 
 double append_approach(std::vector<Piece>& out, double t, double q0, double vr, const ApproachShape& s,

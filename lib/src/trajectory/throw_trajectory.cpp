@@ -35,6 +35,9 @@ constexpr double kRatioMax = kLimitRatioMax;
 // of passing and failing scales is that narrow).
 constexpr double kScaleTarget = 0.995;
 constexpr double kScaleTol = 1e-2;
+// A trial's exact peak is looked for from the last trial's worst instant with steps of this
+// fraction of the phase (Planner::peak_near).
+constexpr double kPeakWindow = 0.03;
 
 // Position limits are met to this tolerance [rad]: a motion that ends at rest exactly on a limit
 // lands there only up to rounding. clamp_positions then moves piece start positions that exceed a
@@ -195,6 +198,7 @@ JointApproaches plan_approaches(const ArmLimits& L, const Eigen::VectorXd& start
     // uses the smallest larger scale whose family fits (bisection, the fit verified).
     const auto fit = [&](double s, std::vector<Piece>& out) {
       const JointDynLimits l = scaled(L, i, s);
+      out.reserve(7);  // two ramps of up to 3 pieces and a cruise: one allocation
       for (const ApproachShape& c : approach_candidates(d, dq_r[i], l)) {
         out.clear();
         append_approach(out, 0, start[i], dq_r[i], c, l);
@@ -265,6 +269,7 @@ ThrowTrajectory build(const ArmLimits& L, const PlanOptions& opt, const Eigen::V
   double t_end = t_rel;
   for (int i = 0; i < n; ++i) {
     auto& ps = tr.joints[i];
+    ps.reserve(app[i].size() + 6);  // rest, the approach, up to 4 braking pieces: one allocation
     double dur = 0;
     for (const Piece& p : app[i]) dur += p.dt;
     // each joint waits at rest, then runs its own profile (the slowest one: shift 0 up to rounding)
@@ -406,7 +411,9 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
     // acceleration 2, jerk 3) by s^p; the release velocity is not scaled, so the next trial is
     // s (kScaleTarget / r)^(1/p) from the worst ratio r, with p from the last two trials once
     // they exist, kept inside the bracket of passing and failing scales (bisection when it falls
-    // outside), until a passing worst ratio is within kScaleTol p of the limit.
+    // outside). A trial's r is the exact peak near the last worst instant (peak_near, cheap);
+    // once that is within kScaleTol p of the limit the trial is proved, and a proof that fails
+    // elsewhere restarts the steering from its own worst instant.
     const auto phase = [&](const ThrowTrajectory& t, bool approach, bool stop = false, double first = -1) {
       return approach ? certified_peaks(t, 0, t.t_release, stop, first)
                       : certified_peaks(t, t.t_release, t.t_end, stop, first);
@@ -414,90 +421,133 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
     // the approach is searched first with the braking at scale 1, then the braking
     for (const bool approach : {true, false}) {
       CartesianPeaks& kept = approach ? peaks_app : peaks_brk;  // the passing proof
-      CartesianPeaks last = phase(tr, approach);
-      if (last.worst_ratio <= kRatioMax) {
-        kept = last;
-        continue;
-      }
-      double lo = 0, hi = 1, s = 1;  // lo passes (0: none yet), hi fails
       double t_phase0 = approach ? 0 : tr.t_release;  // the last trial's phase: start, duration
       double d_phase = approach ? tr.t_release : tr.t_end - tr.t_release;
+      // The approach (long, nearly always over a limit at scale 1): its exact peak first, and a
+      // proof only when that passes. The braking (short, mostly within the limits): the proof
+      // first, then the exact peak around its worst instant.
+      CartesianPeaks last;
+      if (approach) last = peak_near(tr, t_phase0, t_phase0 + d_phase, -1, kPeakWindow * d_phase, false);
+      if (!approach || last.worst_ratio <= kRatioMax) {
+        const CartesianPeaks pk = phase(tr, approach, approach, last.t_worst);
+        if (pk.worst_ratio <= kRatioMax) {
+          kept = pk;
+          continue;
+        }
+        last = pk;
+        if (!approach) {
+          const CartesianPeaks peak =
+              peak_near(tr, t_phase0, t_phase0 + d_phase, last.t_worst, kPeakWindow * d_phase, last.worst_order == 3);
+          if (peak.worst_ratio > last.worst_ratio) last = peak;
+        }
+      }
+      double lo = 0, hi = 1, s = 1;  // lo passes at the tracked peak (0: none yet), hi fails
       double s_prev = 0, r_prev = 0;  // the trial before, for the secant
       int order_prev = 0;
+      bool proved = false;
       ThrowTrajectory best;
       JointApproaches best_app;
-      // builds and proves the phase at scale x (a violation ends the proof; the instant at the
-      // fraction rel of the phase, when rel >= 0, is proved first); a pass is kept in kept,
-      // best, best_app
-      struct Attempt {
-        CartesianPeaks pk;
-        double t0, duration;  // the trial's phase
+      // a trial: the trajectory at scale x and its phase
+      struct Trial {
+        JointApproaches ja;
+        ThrowTrajectory t;
+        double t0, duration;
       };
-      const auto attempt = [&](double x, double rel) {
-        JointApproaches ta = approach ? plan_approaches(lim_, start, q_r, dq_r, x) : JointApproaches{};
-        ThrowTrajectory t = build(lim_, opt_, start, q_r, dq_r, approach ? ta : approaches, approach ? 1 : x);
-        const double t0 = approach ? 0 : t.t_release, duration = approach ? t.t_release : t.t_end - t.t_release;
-        Attempt at{phase(t, approach, true, rel >= 0 ? t0 + rel * duration : -1), t0, duration};
-        if (at.pk.worst_ratio <= kRatioMax) {
-          kept = at.pk;
-          best = std::move(t);
-          if (approach) best_app = std::move(ta);
+      const auto make = [&](double x) {
+        Trial tl;
+        if (approach) tl.ja = plan_approaches(lim_, start, q_r, dq_r, x);
+        tl.t = build(lim_, opt_, start, q_r, dq_r, approach ? tl.ja : approaches, approach ? 1 : x);
+        tl.t0 = approach ? 0 : tl.t.t_release;
+        tl.duration = approach ? tl.t.t_release : tl.t.t_end - tl.t.t_release;
+        return tl;
+      };
+      // proves a trial's phase (a violation ends the proof; the instant `first` is proved
+      // first); a pass is kept in kept, best, best_app
+      const auto prove = [&](Trial& tl, double first) {
+        const CartesianPeaks pk = phase(tl.t, approach, true, first);
+        if (pk.worst_ratio <= kRatioMax) {
+          kept = pk;
+          best = std::move(tl.t);
+          if (approach) best_app = std::move(tl.ja);
         }
-        return at;
+        return pk;
+      };
+      const auto attempt = [&](double x) {
+        Trial tl = make(x);
+        return prove(tl, -1).worst_ratio <= kRatioMax;
       };
       // the caller's braking scale first
-      const bool given = !approach && brake_scale > 0 && brake_scale < 1 &&
-                         attempt(brake_scale, -1).pk.worst_ratio <= kRatioMax;
-      if (given) lo = brake_scale;
-      for (int k = 0; k < 60 && !given; ++k) {
-        // the ratio falls more slowly than s^p (the release velocity keeps its value): once two
-        // trials bound the same order, use the power the two show (secant in log-log)
-        double power = last.worst_order;
-        bool predictable = true;  // the last two trials behave like a time-scaling
-        if (order_prev == last.worst_order && s_prev > 0 && r_prev != last.worst_ratio) {
-          const double p_two = std::log(r_prev / last.worst_ratio) / std::log(s_prev / s);
-          predictable = p_two >= 0.2 && p_two <= power;
-          if (predictable) power = p_two;
+      proved = !approach && brake_scale > 0 && brake_scale < 1 && attempt(brake_scale);
+      for (int k = 0; k < 60 && !proved; ++k) {
+        // the bracket is narrow: prove its passing end
+        bool prove_now = lo > 0 && hi - lo <= kScaleTol * hi;
+        double next = lo;
+        if (!prove_now) {
+          // the ratio falls more slowly than s^p (the release velocity keeps its value): once
+          // two trials bound the same order, use the power the two show (secant in log-log)
+          double power = last.worst_order;
+          bool predictable = true;  // the last two trials behave like a time-scaling
+          if (order_prev == last.worst_order && s_prev > 0 && r_prev != last.worst_ratio) {
+            const double p_two = std::log(r_prev / last.worst_ratio) / std::log(s_prev / s);
+            predictable = p_two >= 0.2;  // faster than a time-scaling: keep the order's power
+            if (predictable) power = std::min(power, p_two);
+          }
+          next = s * std::pow(kScaleTarget / std::max(last.worst_ratio, 1e-3), 1.0 / power);
+          // Not so (a joint that needs a larger scale of its own to stay within its position
+          // limits, a binding instant that moved): bisect, or step down by 10 % while nothing
+          // passes.
+          if (!predictable) next = lo > 0 ? (lo + hi) / 2 : 0.9 * std::min(s, hi);
+          next = std::max(next, s / 4);
+          // just over a limit with nothing passing yet: small steps, the ratio need not fall
+          // monotonically (a braking slowed down far enough can raise the tip's speed again)
+          if (lo == 0 && last.worst_ratio < 1.02) next = std::max(next, 0.97 * s);
+          if (!(next > lo && next < hi)) next = lo > 0 ? (lo + hi) / 2 : hi / 2;
+          if (s <= 1.0 / 64) break;
+          next = std::max(next, 1.0 / 64);
         }
-        double next = s * std::pow(kScaleTarget / std::max(last.worst_ratio, 1e-3), 1.0 / power);
-        // Not so (a joint that needs a larger scale of its own to stay within its position
-        // limits, a binding instant that moved): bisect, or step down by 10 % while nothing passes.
-        if (!predictable) next = lo > 0 ? (lo + hi) / 2 : 0.9 * std::min(s, hi);
-        next = std::max(next, s / 4);
-        // just over a limit with nothing passing yet: small steps, the ratio need not fall
-        // monotonically (a braking slowed down far enough can raise the tip's speed again)
-        if (lo == 0 && last.worst_ratio < 1.02) next = std::max(next, 0.97 * s);
-        if (!(next > lo && next < hi)) next = lo > 0 ? (lo + hi) / 2 : hi / 2;
-        if (s <= 1.0 / 64) break;
-        next = std::max(next, 1.0 / 64);
-        s_prev = s, r_prev = last.worst_ratio, order_prev = last.worst_order;
-        s = next;
-        // where the last trial was worst, mapped in proportion to the new phase, is proved
-        // first: a violation there ends the trial early
-        const Attempt at = attempt(s, (last.t_worst - t_phase0) / d_phase);
-        t_phase0 = at.t0, d_phase = at.duration;
-        last = at.pk;
-        if (last.worst_ratio <= kRatioMax) {
+        Trial tl = make(next);
+        // where the last trial was worst, mapped in proportion to the new phase
+        const double guess = tl.t0 + (last.t_worst - t_phase0) / d_phase * tl.duration;
+        t_phase0 = tl.t0, d_phase = tl.duration;
+        double first = guess;  // the instant the proof takes first
+        if (!prove_now) {
+          // steer on the exact peak there, which is cheap; prove only within the band
+          const CartesianPeaks peak =
+              peak_near(tl.t, tl.t0, tl.t0 + tl.duration, guess, kPeakWindow * tl.duration, last.worst_order == 3);
+          s_prev = s, r_prev = last.worst_ratio, order_prev = last.worst_order;
+          s = next, last = peak, first = peak.t_worst;
+          if (peak.worst_ratio > kRatioMax) {
+            hi = s;
+            continue;
+          }
           lo = s;
-          if (last.worst_ratio >= 1 - kScaleTol * last.worst_order) break;  // within 1 % of the scale that binds
-        } else {
-          hi = s;
+          prove_now = peak.worst_ratio >= 1 - kScaleTol * peak.worst_order || hi - lo <= kScaleTol * hi;
+          if (!prove_now) continue;
         }
-        if (lo > 0 && hi - lo <= kScaleTol * hi) break;
+        const CartesianPeaks pk = prove(tl, first);
+        if (pk.worst_ratio <= kRatioMax) {
+          proved = true;
+          break;
+        }
+        // a peak elsewhere (or a bound that cannot be proved): this scale fails, and the search
+        // goes on from the proof's worst instant
+        hi = next, lo = 0, s = next, last = pk;
+        s_prev = 0, order_prev = 0;
       }
-      if (lo == 0) {
+      if (!proved) {
         // The worst ratio need not fall as the scale does (slow final ramps can overshoot the
         // release speed, a joint may need a larger scale of its own): sweep down from the top
         // in 7 % steps, then bisect between the first passing scale and the failing one above.
-        double up = 1;
-        for (double x = 0.93; x > 1.0 / 64 && lo == 0; up = x, x *= 0.93)
-          if (attempt(x, -1).pk.worst_ratio <= kRatioMax) lo = x, hi = up;
-        for (int k = 0; lo > 0 && k < 8 && hi - lo > kScaleTol * hi; ++k) {
-          const double mid = (lo + hi) / 2;
-          (attempt(mid, -1).pk.worst_ratio <= kRatioMax ? lo : hi) = mid;
+        double up = 1, pass = 0;
+        for (double x = 0.93; x > 1.0 / 64 && pass == 0; up = x, x *= 0.93)
+          if (attempt(x)) pass = x;
+        for (int k = 0; pass > 0 && k < 8 && up - pass > kScaleTol * up; ++k) {
+          const double mid = (pass + up) / 2;
+          (attempt(mid) ? pass : up) = mid;
         }
+        proved = pass > 0;
       }
-      if (lo == 0)
+      if (!proved)
         throw no_solution(std::string("the tip's Cartesian limits cannot be met during the ") +
                           (approach ? "approach" : "braking") + " even slowed down 64 times");
       tr = std::move(best);

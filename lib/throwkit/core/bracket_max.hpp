@@ -16,9 +16,10 @@ struct Bracket {
   double fa = 0, fb = 0, fc = 0;
 };
 
-//! Narrows `b` around a maximum of f until it is narrower than `tol`, a vertex moves the middle
-//! by less than tol / 2 (converged: fb is then accurate to second order), the three values are
-//! equal (flat), `stop(fb)` holds, or after max_steps evaluations. b.xb, b.fb end at the best point evaluated.
+//! Narrows `b` around a maximum of f until it is narrower than `tol`, the three values are equal
+//! (flat), `stop(fb)` holds, or after max_steps evaluations. b.xb, b.fb end at the best point
+//! evaluated. A vertex that lands within tol / 2 of the middle is not trusted alone: the point
+//! tol / 2 from the middle on that side is evaluated instead.
 template <class F, class Stop>
 void narrow_to_max(Bracket& b, F&& f, double tol, int max_steps, Stop&& stop) {
   constexpr double kGolden = 0.381966011250105;  // 2 - the golden ratio
@@ -30,10 +31,17 @@ void narrow_to_max(Bracket& b, F&& f, double tol, int max_steps, Stop&& stop) {
     double x = den != 0 ? b.xb - ((b.xb - b.xa) * p - (b.xb - b.xc) * r) / den : b.xb;
     const double gap = tol / 4;
     const bool vertex = den != 0 && x > b.xa + gap && x < b.xc - gap && b.xc - b.xa <= width[0] / 2;
-    const bool converged = vertex && std::abs(x - b.xb) < tol / 2;
-    if (converged && std::abs(x - b.xb) < gap) break;  // the middle is the maximum to within tol / 4
-    if (!vertex || std::abs(x - b.xb) < gap)
-      x = b.xb - b.xa > b.xc - b.xb ? b.xb - kGolden * (b.xb - b.xa) : b.xb + kGolden * (b.xc - b.xb);
+    const double left = b.xb - b.xa, right = b.xc - b.xb;
+    const double golden = left > right ? b.xb - kGolden * left : b.xb + kGolden * right;
+    if (!vertex) {
+      x = golden;
+    } else if (std::abs(x - b.xb) < tol / 2) {
+      // the parabola says the middle is the maximum: test that tol / 2 away on the vertex's side
+      // (the other side when that one is too close to the bracket's end), which either closes the
+      // bracket to about tol or finds higher ground (a kink the parabola cannot see)
+      const double dir = x >= b.xb ? 1 : -1, room = dir > 0 ? right : left, other = dir > 0 ? left : right;
+      x = room > tol / 2 + gap ? b.xb + dir * tol / 2 : other > tol / 2 + gap ? b.xb - dir * tol / 2 : golden;
+    }
     width[0] = width[1], width[1] = b.xc - b.xa;
     const double fx = f(x);
     if (fx >= b.fb) {
@@ -44,7 +52,6 @@ void narrow_to_max(Bracket& b, F&& f, double tol, int max_steps, Stop&& stop) {
       (x < b.xb ? b.xa : b.xc) = x;
       (x < b.xb ? b.fa : b.fc) = fx;
     }
-    if (converged) break;
   }
 }
 

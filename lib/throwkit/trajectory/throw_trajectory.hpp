@@ -1,8 +1,8 @@
 // The throw trajectory: from a start configuration at rest to the release state (q_r, dq_r)
 // exactly at t_release, then braking to rest, within the joint position, velocity, acceleration
 // and jerk limits at every instant (closed-form constant-jerk pieces whose extrema are checked
-// analytically) and the tip's Cartesian limits (checked along the trajectory at a fixed step).
-// Method and what is proved vs sampled: docs/trajectory.md.
+// analytically) and the tip's Cartesian limits (proved between adaptive nodes, met by
+// time-scaling). Method and what is proved vs sampled: docs/trajectory.md.
 #pragma once
 
 #include <string>
@@ -106,6 +106,13 @@ class Planner {
   //! inside [t0, t1]) is proved before the others.
   CartesianPeaks certified_peaks(const ThrowTrajectory& tr, double t0, double t1, bool stop_at_violation = false,
                                  double first = -1) const;
+  //! The largest exact ratio of a tip quantity to its limit over [t0, t1] found by a local
+  //! maximum search that starts at `guess` (outside [t0, t1]: at the highest point of a grid at
+  //! cert_step) with steps of `window` [s] (no proof): attained, so a lower bound of the worst
+  //! ratio there; t_worst and worst_order say where and which order, the values are those at
+  //! that instant. Without `jerk`, only speeds and accelerations (orders 1 and 2) are looked at.
+  CartesianPeaks peak_near(const ThrowTrajectory& tr, double t0, double t1, double guess, double window,
+                           bool jerk = true) const;
   const ArmLimits& limits() const { return lim_; }
   const PlanOptions& options() const { return opt_; }
 
