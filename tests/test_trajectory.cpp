@@ -486,7 +486,9 @@ TEST(Trajectory, PeakNearIsAnAttainedLocalPeak) {
       EXPECT_NEAR(p.worst_ratio, ratio_at(p.t_worst), 1e-12 * p.worst_ratio);
       for (const double dt : {-2e-3, -1e-3, 1e-3, 2e-3}) {
         const double t = p.t_worst + dt;
-        if (t >= 0 && t <= tr.t_release) EXPECT_LE(ratio_at(t), p.worst_ratio * (1 + 1e-4)) << t;
+        if (t >= 0 && t <= tr.t_release) {
+          EXPECT_LE(ratio_at(t), p.worst_ratio * (1 + 1e-4)) << t;
+        }
       }
       if (planner == &scaled) {
         const CartesianPeaks proved = planner->certified_peaks(tr, 0, tr.t_release);  // passes: upper bounds
