@@ -95,6 +95,8 @@ TEST(TipMotion, DerivativeBoundsHoldAlongCubicPaths) {
       d3[i] = std::abs(c.j[i]);
     }
     const TipDerivativeBounds b = model.derivative_bounds(d1, d2, d3);
+    const double zero[7] = {};
+    const TipDerivativeBounds rest = model.derivative_bounds(d1, d2, zero);  // the jerk without J x
     const double h = 1e-5;
     for (double t = h; t <= T - h; t += T / 200) {
       double q[7], dq[7], ddq[7], qp[7], dqp[7], ddqp[7], qm[7], dqm[7], ddqm[7];
@@ -105,6 +107,9 @@ TEST(TipMotion, DerivativeBoundsHoldAlongCubicPaths) {
                       mm = model.at(qm, dqm, ddqm, c.j);
       const double lin[5] = {0, m.v.norm(), m.a.norm(), m.j.norm(), ((mp.j - mm.j) / (2 * h)).norm()};
       const double ang[5] = {0, m.w.norm(), m.dw.norm(), m.ddw.norm(), ((mp.ddw - mm.ddw) / (2 * h)).norm()};
+      const TipMotion m0 = model.at(q, dq, ddq);  // joint jerks left out
+      ASSERT_LE(m0.j.norm(), rest.linear[3] * (1 + 1e-9)) << "path " << k;
+      ASSERT_LE(m0.ddw.norm(), rest.angular[3] * (1 + 1e-9)) << "path " << k;
       for (int o = 1; o <= 4; ++o) {
         ASSERT_LE(lin[o], b.linear[o] * (1 + 1e-6)) << "order " << o << " path " << k;
         ASSERT_LE(ang[o], b.angular[o] * (1 + 1e-6)) << "order " << o << " path " << k;
@@ -119,6 +124,28 @@ TEST(TipMotion, DerivativeBoundsHoldAlongCubicPaths) {
     EXPECT_GT(tightest[o], 0.1);
     EXPECT_GT(tightest_w[o], 0.1);
   }
+}
+
+// reach(i) bounds the linear part of the Jacobian's column i at any configuration, and the
+// stretched arm comes close to it.
+TEST(TipMotion, ReachBoundsTheJacobianColumns) {
+  const RevoluteChain chain = panda();
+  const TipMotionModel model(chain);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> U(-M_PI, M_PI);
+  double closest[7] = {};
+  TipJacobian J(6, 7);
+  for (int k = 0; k < 2000; ++k) {
+    double q[7], dq[7] = {}, ddq[7] = {};
+    for (double& x : q) x = U(rng);
+    model.at(q, dq, ddq, nullptr, &J);
+    for (int i = 0; i < 7; ++i) {
+      const double col = J.col(i).head<3>().norm();
+      ASSERT_LE(col, model.reach(i) * (1 + 1e-12)) << "joint " << i + 1;
+      closest[i] = std::max(closest[i], col / model.reach(i));
+    }
+  }
+  for (int i = 0; i < 6; ++i) EXPECT_GT(closest[i], 0.7) << "joint " << i + 1;  // the last: its origin lies near the tip's axis
 }
 
 }  // namespace

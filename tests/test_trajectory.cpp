@@ -391,16 +391,24 @@ TEST(JerkProfile, MotionBoundsAreTheMaximaOverAnyInterval) {
       for (int i = 0; i < tr.dof(); ++i) {
         std::size_t cur = static_cast<std::size_t>(k) % 3;  // any start of the cursor is valid
         const MotionBounds b = motion_bounds(tr.joints[i], ta, tb, cur);
-        double v = 0, a = 0;
+        double v = 0, a = 0, tv[2] = {0, 0}, a_prev = 0;  // tv: the acceleration's variation on each half
         for (int m = 0; m <= 400; ++m) {
           const ArmState x = tr.at(ta + (tb - ta) * m / 400.0);
           v = std::max(v, std::abs(x.dq[i]));
           a = std::max(a, std::abs(x.ddq[i]));
+          if (m > 0) tv[m <= 200 ? 0 : 1] += std::abs(x.ddq[i] - a_prev);
+          a_prev = x.ddq[i];
         }
         ASSERT_LE(v, b.dq * (1 + 1e-12) + 1e-12);
         ASSERT_LE(a, b.ddq * (1 + 1e-12) + 1e-12);
         EXPECT_GE(v, b.dq * (1 - 1e-3) - 1e-9);  // dense sampling comes within 0.1 % of an exact maximum
         EXPECT_GE(a, b.ddq * (1 - 2e-2) - 1e-9);
+        // a sampled variation is at most the exact one, and misses only the corners between samples
+        const double corner = 2 * b.jerk * (tb - ta) / 400;
+        for (int h = 0; h < 2; ++h) {
+          ASSERT_LE(tv[h], b.ddq_variation[h] * (1 + 1e-9) + 1e-9);
+          EXPECT_GE(tv[h], b.ddq_variation[h] - 4 * corner - 1e-9);
+        }
         ++checked;
       }
     }

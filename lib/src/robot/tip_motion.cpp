@@ -11,6 +11,8 @@ namespace throwkit {
 
 TipMotionModel::TipMotionModel(const RevoluteChain& chain) : chain_(chain) {
   for (int i = 0; i < chain_.dof(); ++i) length_.push_back(chain_.links()[static_cast<std::size_t>(i) + 1].t.norm());
+  reach_.assign(length_.size(), 0);
+  for (std::size_t i = length_.size(); i-- > 0;) reach_[i] = length_[i] + (i + 1 < length_.size() ? reach_[i + 1] : 0);
 }
 
 TipMotion TipMotionModel::at(const double* q, const double* dq, const double* ddq, const double* dddq,

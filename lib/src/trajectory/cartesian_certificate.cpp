@@ -58,6 +58,7 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
   std::size_t cur[RevoluteChain::kMaxDof] = {}, bcur[RevoluteChain::kMaxDof] = {};
   double q[RevoluteChain::kMaxDof], dq[RevoluteChain::kMaxDof], ddq[RevoluteChain::kMaxDof];
   double d1[RevoluteChain::kMaxDof], d2[RevoluteChain::kMaxDof], d3[RevoluteChain::kMaxDof];
+  const double zero[RevoluteChain::kMaxDof] = {};
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, RevoluteChain::kMaxDof, 1> x(n);
   const auto eval = [&](double t) {
     tr.state(t, cur, q, dq, ddq);
@@ -80,9 +81,12 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
     const double H = b.t - a.t;
     bool constant_jerk = true;
     double cut = -1;  // a piece boundary inside, the nearest to the middle
+    // the acceleration's variation on each half: sum_i reach_i TV_i (linear), sum_i TV_i (angular)
+    double var_l[2] = {0, 0}, var_w[2] = {0, 0};
     for (int i = 0; i < n; ++i) {
       const MotionBounds mb = motion_bounds(tr.joints[i], a.t, b.t, bcur[i]);
       d1[i] = mb.dq, d2[i] = mb.ddq, d3[i] = mb.jerk, x[i] = mb.jerk_value;
+      for (int k = 0; k < 2; ++k) var_l[k] += tip_.reach(i) * mb.ddq_variation[k], var_w[k] += mb.ddq_variation[k];
       constant_jerk = constant_jerk && mb.pieces <= 1;
       if (mb.inner_cut > 0 && (cut < 0 || std::abs(mb.inner_cut - (a.t + b.t) / 2) < std::abs(cut - (a.t + b.t) / 2)))
         cut = mb.inner_cut;
@@ -115,6 +119,28 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
     double v = speed(a.m.v, a.m.a, b.m.v, b.m.a, jb.linear);
     double w = speed(a.m.w, a.m.dw, b.m.w, b.m.dw, jb.angular);
     double acc = accel(a.m.a, b.m.a, jb.linear), dw = accel(a.m.dw, b.m.dw, jb.angular);
+    {
+      // Through the acceleration's variation instead of the jerk's maximum: the jerk is J(q) x
+      // plus a rest that holds no joint jerk, |J_i| <= reach_i (|z_i| = 1 for the rotation), so
+      // on a half from its node |A(a + s) - A_a| <= G + C s, G = sum_i reach_i (variation of
+      // q''_i on the half) and C the rest's bound (the jerk bound with no joint jerk), and
+      // |V(a + s)| <= |V_a + A_a s| + G s + C s^2/2 (convex in s: the maximum is at an end). A
+      // jerk phase of a few ms inside a long interval then costs its own change of
+      // acceleration, not the jerk limit times the interval.
+      const TipDerivativeBounds rest = tip_.derivative_bounds(d1, d2, zero);
+      const auto speed_var = [&](const Eigen::Vector3d& va, const Eigen::Vector3d& aa, const Eigen::Vector3d& vb,
+                                 const Eigen::Vector3d& ab, const double* g, double c) {
+        return std::max({va.norm(), vb.norm(), (va + aa * h).norm() + g[0] * h + c * h * h / 2,
+                         (vb - ab * h).norm() + g[1] * h + c * h * h / 2});
+      };
+      const auto accel_var = [&](const Eigen::Vector3d& aa, const Eigen::Vector3d& ab, const double* g, double c) {
+        return std::max({aa.norm(), ab.norm(), (aa.norm() + ab.norm() + g[0] + g[1] + c * H) / 2});
+      };
+      v = std::min(v, speed_var(a.m.v, a.m.a, b.m.v, b.m.a, var_l, rest.linear[3]));
+      w = std::min(w, speed_var(a.m.w, a.m.dw, b.m.w, b.m.dw, var_w, rest.angular[3]));
+      acc = std::min(acc, accel_var(a.m.a, b.m.a, var_l, rest.linear[3]));
+      dw = std::min(dw, accel_var(a.m.dw, b.m.dw, var_w, rest.angular[3]));
+    }
     if (constant_jerk) {
       // third order with the exact node jerks and the snap bound S: P(s) = V + A s + j s^2/2
       // departs from its chord over [0, h] by at most |j| h^2/8, the chord's norm is at most its

@@ -291,6 +291,9 @@ MotionBounds motion_bounds(const std::vector<Piece>& ps, double ta, double tb, s
       b.jerk = std::max(b.jerk, std::abs(p.jerk));
       b.jerk_value = p.jerk;
       ++b.pieces;
+      const double u0 = p.t0 + s0, u1 = p.t0 + s1, tm = (ta + tb) / 2;  // the overlap, in time
+      b.ddq_variation[0] += std::abs(p.jerk) * std::max(0.0, std::min(u1, tm) - u0);
+      b.ddq_variation[1] += std::abs(p.jerk) * std::max(0.0, u1 - std::max(u0, tm));
     }
   }
   return b;  // after the last piece: at rest, nothing to add

@@ -49,12 +49,17 @@ class TipMotionModel {
   //! joint origins enter). Orders 1-3 always hold; order 4 only where every joint's jerk is
   //! constant (a jump of a joint jerk is an impulse of the snap).
   TipDerivativeBounds derivative_bounds(const double* d1, const double* d2, const double* d3) const;
+  //! An upper bound of the tip point's distance from joint i's origin (0-based), whatever the
+  //! configuration: the sum of the offsets between consecutive joint origins from i on. It
+  //! bounds the linear part of the Jacobian's column i.
+  double reach(int i) const { return reach_[static_cast<std::size_t>(i)]; }
 
  private:
   template <bool kJerk>
   TipMotion motion(const double* q, const double* dq, const double* ddq, const double* dddq, TipJacobian* jac) const;
   RevoluteChain chain_;
   std::vector<double> length_;  // |o_{i+1} - o_i|: joint i's origin to the next one's (the tip's for the last)
+  std::vector<double> reach_;   // sum of length_ from i on
 };
 
 }  // namespace throwkit

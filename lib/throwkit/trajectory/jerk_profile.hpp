@@ -80,6 +80,9 @@ JointState state_at(const std::vector<Piece>& pieces, double t, std::size_t& cur
 //! valid.
 struct MotionBounds {
   double dq = 0, ddq = 0, jerk = 0;
+  //! The integral of |jerk| over each half of [ta, tb] (the total variation of the acceleration
+  //! there) [rad/s^2].
+  double ddq_variation[2] = {0, 0};
   int pieces = 0;          //!< pieces overlapping (ta, tb) with a positive length
   double jerk_value = 0;   //!< the (signed) jerk there when pieces <= 1
   double inner_cut = -1;   //!< a piece boundary inside (ta, tb), the nearest to its middle (-1: none)
