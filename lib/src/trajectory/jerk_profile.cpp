@@ -105,7 +105,7 @@ std::vector<ApproachShape> approach_candidates(double d, double vr, const JointD
   };
   // samples: a uniform grid plus the points where h is not smooth (a cusp at vc = vr and a
   // kink at vc = 0, where a ramp shrinks to nothing; the triangle/trapezoid switches)
-  constexpr int kGrid = 16;
+  constexpr int kGrid = 8;
   double v[kGrid + 8], hv[kGrid + 8];
   int kCells = 0;  // samples v[0..kCells]
   for (int i = 0; i <= kGrid; ++i) v[kCells++] = i == kGrid ? lim.v : -lim.v + 2 * lim.v * i / kGrid;

@@ -50,7 +50,7 @@ struct ApproachShape {
 
 //! The family's members that can be time-optimal, fastest first: cruise at +-v_max when the
 //! displacement allows it, and every peak velocity with no cruise (roots of the displacement
-//! equation, found on a 16-cell grid plus the points where it is not smooth, touching pairs by a
+//! equation, found on an 8-cell grid plus the points where it is not smooth, touching pairs by a
 //! bracketed maximum search; docs/trajectory.md). Never empty for finite limits.
 std::vector<ApproachShape> approach_candidates(double d, double vr, const JointDynLimits& lim);
 
