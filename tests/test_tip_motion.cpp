@@ -97,6 +97,8 @@ TEST(TipMotion, DerivativeBoundsHoldAlongCubicPaths) {
     const TipDerivativeBounds b = model.derivative_bounds(d1, d2, d3);
     const double zero[7] = {};
     const TipDerivativeBounds rest = model.derivative_bounds(d1, d2, zero);  // the jerk without J x
+    EXPECT_NEAR(b.linear_rest3, rest.linear[3], 1e-12 * rest.linear[3]);    // the same, in one pass
+    EXPECT_NEAR(b.angular_rest3, rest.angular[3], 1e-12 * rest.angular[3]);
     const double h = 1e-5;
     for (double t = h; t <= T - h; t += T / 200) {
       double q[7], dq[7], ddq[7], qp[7], dqp[7], ddqp[7], qm[7], dqm[7], ddqm[7];

@@ -65,10 +65,12 @@ TipDerivativeBounds TipMotionModel::derivative_bounds(const double* d1, const do
   TipDerivativeBounds out;
   double W0 = 0, W1 = 0, W2 = 0, W3 = 0;  // |w^(k)| of the link after the joints so far
   double L1 = 0, L2 = 0, L3 = 0, L4 = 0;
+  double W2r = 0, L3r = 0;  // W2 and L3 without the joint jerks' terms z q⃛
   for (int i = 0; i < dof(); ++i) {
     const double Z1 = W0, Z2 = W1 + W0 * W0, Z3 = W2 + 2 * W1 * Z1 + W0 * Z2;  // |z^(k)|
     const double q1 = d1[i], q2 = d2[i], q3 = d3[i];
     W3 += 3 * Z1 * q3 + 3 * Z2 * q2 + Z3 * q1;
+    W2r += 2 * Z1 * q2 + Z2 * q1;
     W2 += q3 + 2 * Z1 * q2 + Z2 * q1;
     W1 += q2 + Z1 * q1;
     W0 += q1;
@@ -76,9 +78,11 @@ TipDerivativeBounds TipMotionModel::derivative_bounds(const double* d1, const do
     const double D1 = W0, D2 = W0 * D1 + W1, D3 = W0 * D2 + 2 * W1 * D1 + W2;
     const double D4 = W0 * D3 + 3 * W1 * D2 + 3 * W2 * D1 + W3;
     L1 += l * D1, L2 += l * D2, L3 += l * D3, L4 += l * D4;
+    L3r += l * (W0 * D2 + 2 * W1 * D1 + W2r);
   }
   out.linear[1] = L1, out.linear[2] = L2, out.linear[3] = L3, out.linear[4] = L4;
   out.angular[1] = W0, out.angular[2] = W1, out.angular[3] = W2, out.angular[4] = W3;
+  out.linear_rest3 = L3r, out.angular_rest3 = W2r;
   return out;
 }
 

@@ -58,7 +58,6 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
   std::size_t cur[RevoluteChain::kMaxDof] = {}, bcur[RevoluteChain::kMaxDof] = {};
   double q[RevoluteChain::kMaxDof], dq[RevoluteChain::kMaxDof], ddq[RevoluteChain::kMaxDof];
   double d1[RevoluteChain::kMaxDof], d2[RevoluteChain::kMaxDof], d3[RevoluteChain::kMaxDof];
-  const double zero[RevoluteChain::kMaxDof] = {};
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, RevoluteChain::kMaxDof, 1> x(n);
   const auto eval = [&](double t) {
     tr.state(t, cur, q, dq, ddq);
@@ -127,7 +126,6 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
       // |V(a + s)| <= |V_a + A_a s| + G s + C s^2/2 (convex in s: the maximum is at an end). A
       // jerk phase of a few ms inside a long interval then costs its own change of
       // acceleration, not the jerk limit times the interval.
-      const TipDerivativeBounds rest = tip_.derivative_bounds(d1, d2, zero);
       const auto speed_var = [&](const Eigen::Vector3d& va, const Eigen::Vector3d& aa, const Eigen::Vector3d& vb,
                                  const Eigen::Vector3d& ab, const double* g, double c) {
         return std::max({va.norm(), vb.norm(), (va + aa * h).norm() + g[0] * h + c * h * h / 2,
@@ -136,10 +134,10 @@ CartesianPeaks Planner::certified_peaks(const ThrowTrajectory& tr, double t0, do
       const auto accel_var = [&](const Eigen::Vector3d& aa, const Eigen::Vector3d& ab, const double* g, double c) {
         return std::max({aa.norm(), ab.norm(), (aa.norm() + ab.norm() + g[0] + g[1] + c * H) / 2});
       };
-      v = std::min(v, speed_var(a.m.v, a.m.a, b.m.v, b.m.a, var_l, rest.linear[3]));
-      w = std::min(w, speed_var(a.m.w, a.m.dw, b.m.w, b.m.dw, var_w, rest.angular[3]));
-      acc = std::min(acc, accel_var(a.m.a, b.m.a, var_l, rest.linear[3]));
-      dw = std::min(dw, accel_var(a.m.dw, b.m.dw, var_w, rest.angular[3]));
+      v = std::min(v, speed_var(a.m.v, a.m.a, b.m.v, b.m.a, var_l, db.linear_rest3));
+      w = std::min(w, speed_var(a.m.w, a.m.dw, b.m.w, b.m.dw, var_w, db.angular_rest3));
+      acc = std::min(acc, accel_var(a.m.a, b.m.a, var_l, db.linear_rest3));
+      dw = std::min(dw, accel_var(a.m.dw, b.m.dw, var_w, db.angular_rest3));
     }
     if (constant_jerk) {
       // third order with the exact node jerks and the snap bound S: P(s) = V + A s + j s^2/2

@@ -30,6 +30,9 @@ using TipJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, RevoluteChain
 //! of its angular velocity; index 0 unused.
 struct TipDerivativeBounds {
   double linear[5] = {}, angular[5] = {};
+  //! The jerk bounds (order 3) with the joint jerks' own part J(q) q⃛ left out: the part of the
+  //! tip's jerk that stays continuous where a joint's jerk jumps.
+  double linear_rest3 = 0, angular_rest3 = 0;
 };
 
 //! Tip motion of one chain. Immutable; share between threads.
