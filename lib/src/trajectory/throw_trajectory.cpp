@@ -494,9 +494,10 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
           }
           next = s * std::pow(kScaleTarget / std::max(last.worst_ratio, 1e-3), 1.0 / power);
           // Not so (a joint that needs a larger scale of its own to stay within its position
-          // limits, a binding instant that moved): bisect, or step down by 10 % while nothing
-          // passes.
-          if (!predictable) next = lo > 0 ? (lo + hi) / 2 : 0.9 * std::min(s, hi);
+          // limits, a binding instant that moved, a ratio that rose as the scale fell): bisect,
+          // or step down while nothing passes, by 3 % within 10 % of the limit (a window of
+          // passing scales can be that narrow) and by 10 % further away.
+          if (!predictable) next = lo > 0 ? (lo + hi) / 2 : (last.worst_ratio < 1.1 ? 0.97 : 0.9) * std::min(s, hi);
           next = std::max(next, s / 4);
           // just over a limit with nothing passing yet: small steps, the ratio need not fall
           // monotonically (a braking slowed down far enough can raise the tip's speed again)
