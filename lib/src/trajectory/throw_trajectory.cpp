@@ -508,7 +508,8 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
         }
         Trial tl = make(next);
         // where the last trial was worst, mapped in proportion to the new phase
-        const double guess = tl.t0 + (last.t_worst - t_phase0) / d_phase * tl.duration;
+        const double guess =
+            std::clamp(tl.t0 + (last.t_worst - t_phase0) / d_phase * tl.duration, tl.t0, tl.t0 + tl.duration);
         t_phase0 = tl.t0, d_phase = tl.duration;
         double first = guess;  // the instant the proof takes first
         if (!prove_now) {
