@@ -147,7 +147,8 @@ TEST(TipMotion, ReachBoundsTheJacobianColumns) {
       closest[i] = std::max(closest[i], col / model.reach(i));
     }
   }
-  for (int i = 0; i < 6; ++i) EXPECT_GT(closest[i], 0.7) << "joint " << i + 1;  // the last: its origin lies near the tip's axis
+  // joint 7 aside: the tip lies on its axis, so its column's linear part stays near zero
+  for (int i = 0; i < 6; ++i) EXPECT_GT(closest[i], 0.7) << "joint " << i + 1;
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The largest exact limit ratio of the tip's Cartesian quantities near a given instant: a local
 // maximum search on exact values (no proof). Every value it returns was attained, so it is a
 // lower bound of the worst ratio over the phase; the Cartesian time-scaling search steers on it
-// and proves only the scale it settles on (docs/trajectory.md, "The scale search").
+// and proves only the scale it settles on (docs/trajectory.md, "Slowing down").
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -63,7 +63,8 @@ CartesianPeaks Planner::peak_near(const ThrowTrajectory& tr, double t0, double t
   double step = std::max(window, kPeakTimeTol);
   if (!(guess >= t0 && guess <= t1)) {  // no guess: the highest point of a grid at cert_step
     const long steps = std::max(1L, static_cast<long>(std::ceil((t1 - t0) / opt_.cert_step - 1e-9)));
-    for (long k = 0; k <= steps; ++k) f(k == steps ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(steps));
+    for (long k = 0; k <= steps; ++k)
+      f(k == steps ? t1 : t0 + (t1 - t0) * static_cast<double>(k) / static_cast<double>(steps));
     guess = best.t_worst;
   }
   double xb = std::clamp(guess, t0, t1), fb = f(xb);
