@@ -11,9 +11,10 @@
 //   speed         <= max(|V_a|, |V_b|, |V_a + A_a H/2| + JB H^2/8, |V_b - A_b H/2| + JB H^2/8)
 // (each half of the interval from its nearer node by Taylor's theorem; |V_a + A_a s| + JB s^2/2
 // is convex in s, so its maximum over [0, H/2] is at an end); with constant joint jerks also the
-// third-order versions with j and S. An interval whose bounds do not all hold is cut (at a
-// piece boundary) or halved, down to a minimum width; a node whose own exact value breaks a
-// limit ends the halving there (a real violation).
+// third-order versions with j and S, and versions through each joint's acceleration variation
+// that hold across piece boundaries (below; docs/trajectory.md). An interval whose bounds do not
+// all hold is cut (at a piece boundary) or halved, down to a minimum width; a node whose own
+// exact value breaks a limit ends the halving there (a real violation).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -28,7 +29,8 @@ namespace {
 constexpr double kRatioMax = kLimitRatioMax;
 // The scale search keeps a proof whose worst ratio is within 1 % per derivative order of a limit,
 // so that ratio must be close to the trajectory's own: bounds within 5 % of a limit and more than
-// 0.1 % above the node values are tightened down to intervals of kTightStep [s].
+// 0.1 % above the largest exact node value seen so far are tightened down to intervals of
+// kTightStep [s].
 constexpr double kTight = 0.95;
 constexpr double kTightStep = 2e-3;
 // The proof's steps double while an interval is proved without cutting and its bounds stay below

@@ -32,7 +32,7 @@ struct ArmLimits {
 struct PlanOptions {
   bool cartesian = true;        //!< enforce the tip's Cartesian limits (else only report peaks)
   double cart_step = 2.5e-4;    //!< step of the sampled Cartesian peaks (report only) [s]
-  double cert_step = 0.128;     //!< first node spacing of the Cartesian proof [s] (docs/trajectory.md)
+  double cert_step = 0.128;     //!< the Cartesian proof's step, up to 4x far from the limits [s] (docs/trajectory.md)
   double cert_min_step = 1.0 / 32768;  //!< narrowest interval the proof halves down to [s]
   double release_delay = 0;     //!< gripper open command this long before release [s], >= 0
   double time_grid = 0;         //!< when > 0, pad the start with rest so t_release is a multiple [s]
@@ -102,7 +102,7 @@ class Planner {
   //! Proven upper bounds of the tip's Cartesian quantities over [t0, t1] at every instant
   //! (exact twist and its derivative at adaptive nodes, the jerk bounded from the joint pieces);
   //! worst_ratio > 1 when a limit is broken or cannot be proved; with stop_at_violation the scan
-  //! ends at the first such interval; the first-level interval holding the time `first` (when
+  //! ends at the first such interval; the cert_step-wide interval around the time `first` (when
   //! inside [t0, t1]) is proved before the others.
   CartesianPeaks certified_peaks(const ThrowTrajectory& tr, double t0, double t1, bool stop_at_violation = false,
                                  double first = -1) const;
