@@ -33,6 +33,12 @@ add_library(throwkit SHARED
   src/robot/robot_provenance.cpp
   src/robot/share_dir.cpp
   src/robot/tip_motion.cpp
+  # scene
+  src/scene/arm_shapes.cpp
+  src/scene/motion_clearance.cpp
+  src/scene/scene.cpp
+  src/scene/scene_meta.cpp
+  src/scene/shapes.cpp
   # lp
   src/lp/farkas.cpp
   src/lp/lp_simplex.cpp
@@ -55,6 +61,7 @@ add_library(throwkit SHARED
   # query
   src/query/brt_index.cpp
   src/query/match.cpp
+  src/query/query_setup.cpp
   src/query/target_list.cpp
   src/query/throw_checker.cpp
   src/query/throw_query.cpp
@@ -81,9 +88,11 @@ add_library(throwkit SHARED
   src/trajectory/trajectory_csv.cpp
   src/trajectory/trajectory_file.cpp
   src/trajectory/trajectory_schema.cpp
+  # plan
+  src/plan/throw_plan.cpp
   # sim
   src/sim/flip_targets.cpp
-  src/sim/scene.cpp
+  src/sim/mjcf_scene.cpp
   src/sim/sim_batch.cpp
   src/sim/sim_model.cpp
   src/sim/sim_rows.cpp

@@ -115,6 +115,7 @@ add_executable(make_throwset make_throwset.cpp)
 target_link_libraries(make_throwset PRIVATE throwkit throwkit_warnings)
 throwkit_cli_test(cli_throw_traj cli_throw_traj.sh)
 # throw-sim: MuJoCo set-up checks and throws in the physics engine.
+throwkit_test(test_scene test_scene.cpp)
 throwkit_test(test_sim test_sim.cpp)
 throwkit_cli_test(cli_throw_sim cli_throw_sim.sh)
 

@@ -4,7 +4,7 @@
 # the command-line layer (tools/cli) or name its namespace. Exits 1 listing every violation.
 set -euo pipefail
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
-areas=(core io robot lp flight brt hedgehog flip query trajectory sim)
+areas=(core io robot scene lp flight brt hedgehog flip query trajectory plan sim)
 declare -A rank_of
 for i in "${!areas[@]}"; do rank_of[${areas[$i]}]=$i; done
 

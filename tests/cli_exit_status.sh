@@ -129,7 +129,7 @@ grep -q ',unreachable,' "$tmp/out" || fail "hedgehog-query unreachable: no row o
 status 1 throw-traj --q 2.85,0.2,0,-1.8,0,2.0,0.8 --dq 2.0,0,0,0,0,0,0 --no-cartesian-limit -o "$W/x.tkb"
 message throw-traj "no feasible stop"
 status 1 throw-sim -i "$tmp/traj.tkb" --target 1.2,0,0.05 -q  # a box far from the throw: rows on stdout, none in it
-grep -q ',0,0,0,,,[0-9.e+-]*,[0-9]*$' "$tmp/out" || fail "throw-sim miss: no row with in_box 0 on stdout"  # in_box, breach, hit_arm, (no tilt, upright), t_end, steps
+grep -q ',0,0,0,,,[0-9.e+-]*,[0-9]*,[01],[^,]*,[^,]*,[^,]*$' "$tmp/out" || fail "throw-sim miss: no row with in_box 0 on stdout"  # in_box, breach, hit_arm, (no tilt, upright), t_end, steps, arm contact columns
 # tk-info and tk-dump have no "no solution" outcome.
 
 # ---- 4: a write failure ---------------------------------------------------------------------

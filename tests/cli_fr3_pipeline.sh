@@ -62,13 +62,17 @@ awk -F, 'NR > 1 && $4 == "ok" {
 "$bin/throw-traj" --robot fr3 -i "$tmp/throws.tkb" -q -o "$tmp/traj.tkb" 2>"$tmp/traj.err"
 rc=$?
 [ $rc -eq 0 ] || [ $rc -eq 1 ] || fail "FR3 throw-traj exit $rc: $(head -c 300 "$tmp/traj.err")"
-"$bin/hedgehog-query" --hedgehog "$tmp/fr3.tkb" --brt "$tmp/brt.tkb" --target 1,0.4,0 -q >/dev/null 2>"$tmp/err"
+# without --robot the query takes the robot the hedgehog was built for: the same rows as with it
+"$bin/hedgehog-query" --hedgehog "$tmp/fr3.tkb" --brt "$tmp/brt.tkb" --targets "$tmp/targets.txt" -q \
+  -o "$tmp/throws_auto.csv" || fail "FR3 hedgehog-query without --robot found no throw"
+cmp -s "$tmp/throws.csv" "$tmp/throws_auto.csv" || fail "FR3 hedgehog-query: the robot from the hedgehog gives other rows"
+"$bin/hedgehog-query" --robot panda --hedgehog "$tmp/fr3.tkb" --brt "$tmp/brt.tkb" --target 1,0.4,0 -q >/dev/null 2>"$tmp/err"
 rc=$?
-[ $rc -eq 3 ] && grep -q "unknown link 'fr3_link0'" "$tmp/err" || fail "the Panda with an FR3 hedgehog: exit $rc, $(cat "$tmp/err")"
+[ $rc -eq 3 ] && grep -q 'SHA-256' "$tmp/err" || fail "the Panda with an FR3 hedgehog: exit $rc, $(cat "$tmp/err")"
 "$bin/hedgehog-query" --base panda_link0 --tip panda_grasptarget --hedgehog "$tmp/fr3.tkb" --brt "$tmp/brt.tkb" \
   --target 1,0.4,0 -q >/dev/null 2>"$tmp/err"
 rc=$?
-[ $rc -eq 3 ] && grep -q 'SHA-256' "$tmp/err" || fail "the Panda's chain with an FR3 hedgehog: exit $rc, $(cat "$tmp/err")"
+[ $rc -eq 3 ] && grep -q "unknown link 'panda_link0'" "$tmp/err" || fail "the Panda's chain with an FR3 hedgehog: exit $rc, $(cat "$tmp/err")"
 
 [ $fails -eq 0 ] || { echo "$fails failure(s)"; exit 1; }
 echo "cli_fr3_pipeline: OK (FR3 vmax max $fr3_max m/s, Panda $panda_max m/s, $rows FR3 flips, $reached of 6 FR3 query targets)"

@@ -50,9 +50,17 @@ echo "$Q $DQ $target" | "$BIN/make_throwset" "$T/ts.tkb" || fail "make_throwset"
 
 # Into its box.
 run 0 -i "$T/traj.tkb" -o "$T/s.csv" --trace "$T/trace.csv"
-want="throw,row,trial,target_x,target_y,target_z,t_command,t_open,t_release_plan,t_release,release_lag,x,y,z,plan_x,plan_y,plan_z,vx,vy,vz,plan_vx,plan_vy,plan_vz,plan_dir_tcp_x,plan_dir_tcp_y,plan_dir_tcp_z,finger_axis_z,speed_ratio,angle_err_deg,wx,wy,wz,plan_wx,plan_wy,plan_wz,cross_x,cross_y,land_error,first_hit,rest_x,rest_y,rest_z,settled,in_box,breach,hit_arm,tilt_deg,upright,t_end,steps"
+want="throw,row,trial,target_x,target_y,target_z,t_command,t_open,t_release_plan,t_release,release_lag,x,y,z,plan_x,plan_y,plan_z,vx,vy,vz,plan_vx,plan_vy,plan_vz,plan_dir_tcp_x,plan_dir_tcp_y,plan_dir_tcp_z,finger_axis_z,speed_ratio,angle_err_deg,wx,wy,wz,plan_wx,plan_wy,plan_wz,cross_x,cross_y,land_error,first_hit,rest_x,rest_y,rest_z,settled,in_box,breach,hit_arm,tilt_deg,upright,t_end,steps,arm_contact,arm_contact_t,arm_contact_geom1,arm_contact_geom2"
 [ "$(head -1 "$T/s.csv")" = "$want" ] || fail "CSV header: $(head -1 "$T/s.csv")"
 [ "$(col "$T/s.csv" in_box)" = 1 ] || fail "planned throw not in its box: $(cat "$T/s.csv")"
+# this box stands where the arm starts (the throw goes back over the robot): MuJoCo sees the
+# contact at t = 0, between the planner's link capsule and the wall
+[ "$(col "$T/s.csv" arm_contact)" = 1 ] && [ "$(col "$T/s.csv" arm_contact_t)" = 0 ] &&
+  [[ "$(col "$T/s.csv" arm_contact_geom1)" == panda_link*"#"* ]] && [[ "$(col "$T/s.csv" arm_contact_geom2)" == box_wall_* ]] ||
+  fail "box on the start pose: no arm contact reported: $(cut -d, -f51- "$T/s.csv")"
+grep -q 'the arm touched the mount, the ground or the box' "$T/err" || fail "arm contact summary: $(cat "$T/err")"
+# the first run's box, far away: no contact
+[ "$(col "$T/p.csv" arm_contact)" = 0 ] || fail "a box far away: arm contact $(cut -d, -f51- "$T/p.csv")"
 awk -v e="$(col "$T/s.csv" land_error)" 'BEGIN { exit !(e < 0.01) }' || fail "landing error $(col "$T/s.csv" land_error) m"
 grep -q '1 of 1 trials in the box' "$T/err" || fail "summary: $(cat "$T/err")"
 [ "$(head -1 "$T/trace.csv")" = "throw,trial,t,x,y,z,vx,vy,vz,held,plan_x,plan_y,plan_z" ] || fail "trace header"
@@ -99,12 +107,12 @@ one_line "other robot" "$T/traj.tkb: planned for another robot"
 # (a trajectory outside the joint limits of the same URDF: test_sim, the file cannot be forged here)
 run 2 -i "$T/traj.tkb" --target 0.05,0,0
 one_line "box on the base" "--box-size: box of outer size"
-grep -q 'intersects the robot base' "$T/err" || fail "box on base: $(cat "$T/err")"
+grep -q 'intersects the pedestal' "$T/err" || fail "box on base: $(cat "$T/err")"
 # In a batch, a throw whose own box cannot stand is skipped with its reason; the others run.
 { echo "$Q $DQ $target"; echo "$Q $DQ 0.05 0 0"; } | "$BIN/make_throwset" "$T/ts2.tkb" || fail "make_throwset 2"
 "$BIN/throw-traj" -i "$T/ts2.tkb" --no-cartesian-limit -o "$T/traj2.tkb" -q || fail "throw-traj -i ts2"
 run 0 -i "$T/traj2.tkb" -o "$T/s2.csv"
-grep -q '^throw-sim: throw 1 (row 1): skipped: box of outer size 0.29 x 0.29 m at target (0.05, 0, 0) intersects the robot base' "$T/err" ||
+grep -q '^throw-sim: throw 1 (row 1): skipped: box of outer size 0.29 x 0.29 m at target (0.05, 0, 0) intersects the pedestal' "$T/err" ||
   fail "skipped throw: $(cat "$T/err")"
 grep -q '1 of 1 trials in the box .*, 1 throws skipped (box refused)' "$T/err" || fail "skip summary: $(tail -1 "$T/err")"
 [ "$(cut -d, -f1 "$T/s2.csv" | sed 1d | tr '\n' ' ')" = "0 " ] || fail "skipped throw has rows: $(cut -d, -f1 "$T/s2.csv")"

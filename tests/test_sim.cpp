@@ -17,7 +17,7 @@
 #include "throwkit/flip/flipset.hpp"
 #include "throwkit/robot/kinematics.hpp"
 #include "throwkit/sim/flip_targets.hpp"
-#include "throwkit/sim/scene.hpp"
+#include "throwkit/sim/mjcf_scene.hpp"
 #include "throwkit/sim/sim_batch.hpp"
 #include "throwkit/sim/sim_model.hpp"
 #include "throwkit/sim/trajectory_check.hpp"
@@ -90,6 +90,12 @@ SceneSpec scene_for(const Eigen::Vector3d& target) {
 }
 
 }  // namespace
+
+// A scene with its ground at z.
+SceneSpec with_ground(SceneSpec s, double z) {
+  s.ground_z = z;
+  return s;
+}
 
 TEST(Sim, DroppedBallCrossesAtClosedFormTime) {
   // the ready pose points the hand down: opened at t = 0.05 s the ball falls out of the fingers
@@ -224,9 +230,9 @@ TEST(Sim, BadScenesAreRefused) {
   f.contact.solref = {-1, 1};
   EXPECT_EQ(field_of(f), "solref");
   // a box around the base, and one reaching below the ground
-  EXPECT_THROW(check_box_placement({0.1, 0, 0}, s.box, -1), ValueError);
-  EXPECT_THROW(check_box_placement({1.0, 0, 0}, s.box, -0.1), ValueError);
-  EXPECT_NO_THROW(check_box_placement({1.0, 0, 0}, s.box, default_ground_z(0, s.box)));
+  EXPECT_THROW(check_box_placement({0.1, 0, 0}, with_ground(s, -1)), ValueError);
+  EXPECT_THROW(check_box_placement({1.0, 0, 0}, with_ground(s, -0.1)), ValueError);
+  EXPECT_NO_THROW(check_box_placement({1.0, 0, 0}, with_ground(s, default_ground_z(0, s.box))));
 }
 
 TEST(Sim, TrajectoriesForAnotherRobotOrOutsideTheLimitsAreRefused) {

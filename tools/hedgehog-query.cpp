@@ -21,6 +21,7 @@
 #include "throwkit/io/row_writer.hpp"
 #include "throwkit/core/progress.hpp"
 #include "throwkit/io/sha256.hpp"
+#include "throwkit/query/query_setup.hpp"
 #include "throwkit/query/target_list.hpp"
 #include "throwkit/query/throw_query.hpp"
 #include "throwkit/query/throw_table.hpp"
@@ -41,6 +42,8 @@ const cli::Choices<q::Matcher> kMatchers({q::Matcher::iterative, q::Matcher::sor
 const cli::Choices<throwkit::Binning> kBinnings({throwkit::Binning::nearest, throwkit::Binning::tolerance},
                                                 throwkit::binning_name);
 const cli::Choices<q::Select> kSelects({q::Select::margin, q::Select::speed, q::Select::landing}, q::select_name);
+const cli::Choices<q::SpeedLimits> kSpeedLimitChoices({q::SpeedLimits::stoppable, q::SpeedLimits::constant},
+                                                      q::speed_limits_name);
 const cli::Choices<throwkit::RowFormat> kFormats({throwkit::RowFormat::csv, throwkit::RowFormat::jsonl},
                                                  throwkit::row_format_name);
 
@@ -75,15 +78,17 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "      --max-candidates N   candidates turned into throws per target [32; all with --all]\n"
       "      --raw                print the unrefined grid answers (status raw) with their\n"
       "                           landing error instead of exact throws\n"
-      "      --stoppable          only releases the arm can reach and brake from: |dq_i| <=\n"
-      "                           sqrt(2 ddq_max_i d_i), d_i the distance to the nearer limit\n"
-      "                           (limits profile's joint_acceleration_max) [off]\n",
+      "      --speed-limits M     stoppable: only releases the arm can reach and brake from,\n"
+      "                           |dq_i| <= min(dq_max_i, sqrt(2 ddq_max_i d_i)), d_i the distance\n"
+      "                           to the nearer position limit (the profile's\n"
+      "                           joint_acceleration_max); constant: |dq_i| <= dq_max_i, the\n"
+      "                           report's model [stoppable]\n"
+      "      --stoppable          accepted for old scripts: now the default\n",
       out);
   cli::RobotOptions::help(out);
   std::fputs(
-      "                           the robot and limits must be the ones the hedgehog was built\n"
-      "                           with (SHA-256 checked); --base/--tip default to the hedgehog's\n"
-      "                           base and tip links\n"
+      "                           [the robot, profile and chain the hedgehog was built for; given\n"
+      "                           ones must be those (SHA-256 checked)]\n"
       "      --format F           csv or jsonl [csv]\n"
       "      --throwset FILE      also write the verified throws as a THROWSET .tkb\n"
       "      --stats              timing summary on stderr (median, p90, p99, max per reached target; batch)\n"
@@ -105,35 +110,13 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       out);
 }
 
-struct Input {
-  Eigen::Vector3d target = Eigen::Vector3d::Constant(NAN);
-  long line = 0;       // 0 for --target
-  std::string error;   // non-empty: a bad line
-};
+using Input = q::TargetInput;
 
 void read_targets(std::istream& in, const std::string& name, std::vector<Input>& out) {
-  std::string line;
-  long no = 0;
-  while (std::getline(in, line)) {
-    ++no;
-    Input t;
-    t.line = no;
-    switch (q::parse_target_line(line, &t.target, &t.error)) {
-      case q::LineKind::skip: continue;
-      case q::LineKind::bad:
-        std::fprintf(stderr, "hedgehog-query: %s:%ld: %s\n", name.c_str(), no, t.error.c_str());
-        t.target.setConstant(NAN);
-        break;
-      case q::LineKind::target: break;
-    }
+  for (const Input& t : q::read_target_lines(in)) {
+    if (!t.error.empty()) std::fprintf(stderr, "hedgehog-query: %s:%ld: %s\n", name.c_str(), t.line, t.error.c_str());
     out.push_back(t);
   }
-}
-
-const char* meta_or(const throwkit::Metadata& m, const std::string& key, const char* fallback) {
-  for (const auto& kv : m)
-    if (kv.first == key) return kv.second.c_str();
-  return fallback;
 }
 
 // The p-quantile (0 <= p < 1) of v by rank (NaN when empty).
@@ -146,7 +129,7 @@ double quantile(std::vector<double> v, double p) {
 
 int body(int argc, char** argv) {
   enum { kHh = 1000, kBrt, kTarget, kTargets, kMethod, kMatch, kBrtBin, kZTol, kGTol, kTol, kMargin, kSelect,
-         kAll, kMaxCand, kRaw, kFormat, kThrowset, kStats, kMatchOnly, kStoppable };
+         kAll, kMaxCand, kRaw, kFormat, kThrowset, kStats, kMatchOnly, kStoppable, kSpeedLimits };
   cli::RobotOptions robot_opts;
   cli::OutputOptions std_opts("rows to FILE instead of stdout (written atomically)", "no summary line on stderr", "-");
   cli::OptionParser args(
@@ -161,14 +144,15 @@ int body(int argc, char** argv) {
        {"raw", no_argument, kRaw},               {"format", required_argument, kFormat},
        {"throwset", required_argument, kThrowset}, {"stats", no_argument, kStats},
        {"match-only", no_argument, kMatchOnly},  {"verbose", no_argument, 'v'},
-       {"stoppable", no_argument, kStoppable}},
+       {"stoppable", no_argument, kStoppable},   {"speed-limits", required_argument, kSpeedLimits}},
       {&robot_opts, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); }, "v");
 
   q::QueryOptions opt;
   std::string hh_path, brt_path, targets_path, throwset;
   throwkit::RowFormat format = throwkit::RowFormat::csv;
   std::vector<Input> inputs;
-  bool verbose = false, stats = false, match_only = false, stoppable = false;
+  bool verbose = false, stats = false, match_only = false, old_stoppable = false;
+  q::SpeedLimits speeds = q::SpeedLimits::stoppable;
   int c;
   while ((c = args.next(argc, argv)) != -1) {
     const std::string& arg = args.arg();
@@ -201,7 +185,8 @@ int body(int argc, char** argv) {
       case kThrowset: throwset = cli::output_path("--throwset", arg); break;
       case kStats: stats = true; break;
       case kMatchOnly: match_only = stats = true; break;
-      case kStoppable: stoppable = true; break;
+      case kStoppable: old_stoppable = true; break;
+      case kSpeedLimits: speeds = kSpeedLimitChoices.parse("--speed-limits", arg); break;
       case 'v': verbose = true; break;
     }
   }
@@ -210,6 +195,8 @@ int body(int argc, char** argv) {
   const std::string& output = std_opts.output;
   const bool quiet = std_opts.quiet;
   if (hh_path.empty()) throw usage_error("missing --hedgehog FILE (see --help)");
+  if (old_stoppable && !quiet)
+    std::fprintf(stderr, "hedgehog-query: warning: --stoppable is now the default (--speed-limits stoppable)\n");
   if (brt_path.empty()) throw usage_error("missing --brt FILE (see --help)");
   // tol, margin and the binning tolerances are checked by ThrowQuery (ValueError -> kFlags).
   if (opt.raw && opt.method == q::Method::mobile) throw usage_error("--raw: needs --method expanded or direct");
@@ -223,29 +210,10 @@ int body(int argc, char** argv) {
   // Load and cross-check the files before reading any target from stdin.
   const throwkit::MappedHedgehog hh = throwkit::map_hedgehog(hh_path);
   const throwkit::brt::BrtFile brt = throwkit::brt::read_brt(brt_path);
-  cli::RobotOptions chain = robot_opts;  // the hedgehog's chain unless --base/--tip say otherwise
-  if (chain.base.empty()) chain.base = meta_or(hh.meta, "base", "");
-  if (chain.tip.empty()) chain.tip = meta_or(hh.meta, "tip", "");
-  const throwkit::RobotSetup rs = chain.load();
+  const throwkit::RobotSetup rs = robot_opts.load_for(hh.meta, hh_path);
   cli::check_outputs({{"-o", output}, {"--throwset", throwset}}, {{"--hedgehog", hh_path}, {"--brt", brt_path},
                      {"--targets", targets_path}, {"--robot", rs.robot.urdf_path()}, {"--limits", rs.limits_path}});
-  for (const auto& [key, mine, path] : {std::tuple<std::string, std::string, std::string>{"robot_sha256", rs.robot.urdf_sha256(), rs.robot.urdf_path()},
-                                        {"limits_sha256", throwkit::sha256_file_hex(rs.limits_path), rs.limits_path}}) {
-    const std::string theirs = meta_or(hh.meta, key, "");
-    if (!theirs.empty() && theirs != mine)
-      throw throwkit::file_error(path, "SHA-256 " + mine.substr(0, 16) + "... differs from the " + theirs.substr(0, 16) +
-                                           "... the hedgehog " + hh_path + " was built with (" + key + ")");
-  }
-  q::ThrowLimits lim;
-  lim.q_min = rs.robot.limits().q_min;
-  lim.q_max = rs.robot.limits().q_max;
-  lim.dq_max = rs.robot.limits().dq_max;
-  if (stoppable) lim.ddq_max = rs.profile.ddq_max;  // releases the arm can reach and stop from
-  const bool capped = std::string(meta_or(hh.meta, "cartesian_limit", "false")) == "true";
-  if (capped) {
-    lim.speed_cap = std::strtod(meta_or(hh.meta, "cap", "inf"), nullptr);
-    lim.rotation_cap = rs.profile.cart_rot_speed_max;
-  }
+  const q::ThrowLimits lim = q::query_limits(hh.meta, rs, speeds);
   q::ThrowQuery query(hh.view, brt, rs.robot, lim, opt);
   const int dof = query.dof();
   const bool mobile = opt.method == q::Method::mobile;
@@ -324,19 +292,8 @@ int body(int argc, char** argv) {
   });
 
   if (!throwset.empty()) {
-    q::ThrowsetRun run;
-    run.provenance = throwkit::robot_provenance(rs.robot, rs.limits_path);
-    run.provenance.tool = "hedgehog-query";
-    run.provenance.command = cli::command_line(argc, argv);
-    run.hedgehog = hh_path;
-    run.brt = brt_path;
-    run.gravity = brt.gravity;
-    run.drag = brt.drag;
-    run.dynamics = brt.dynamics;
-    run.cartesian_limit = capped;
-    run.cap = lim.speed_cap;
-    run.rotation_cap = lim.rotation_cap;
-    run.options = opt;
+    const q::ThrowsetRun run = q::throwset_run_for(throwkit::robot_provenance(rs.robot, rs.limits_path), "hedgehog-query",
+                                                   cli::command_line(argc, argv), hh_path, brt_path, brt, lim, opt);
     q::write_throwset(throwset, run, results, dof);
   }
   if (!quiet)

@@ -19,7 +19,7 @@
 #include "throwkit/robot/robot_provenance.hpp"
 #include "throwkit/flip/flipset.hpp"
 #include "throwkit/sim/flip_targets.hpp"
-#include "throwkit/sim/scene.hpp"
+#include "throwkit/sim/mjcf_scene.hpp"
 #include "throwkit/sim/sim_batch.hpp"
 #include "throwkit/sim/sim_model.hpp"
 #include "throwkit/sim/sim_rows.hpp"
@@ -145,7 +145,7 @@ int body(int argc, char** argv) {
   std::vector<std::string> ball_flags;  // given options that only a ball's scene has
   bool have_upright = false;
   long only = -1, range_a = -1, range_b = -1;
-  bool have_target = false, have_ground = false;
+  bool have_target = false, have_ground = false, have_box = false, have_wall = false, have_floor = false;
   uint64_t max_memory = 4ULL << 30;
   Eigen::Vector3d target_override = Eigen::Vector3d::Zero();
   sim::SceneSpec spec;
@@ -181,9 +181,18 @@ int body(int argc, char** argv) {
         target_override = vec3("--target", arg);
         have_target = true;
         break;
-      case kBox: spec.box.size = vec3("--box-size", arg); break;
-      case kBoxWall: spec.box.wall = cli::parse_double("--box-wall", arg); break;
-      case kBoxFloor: spec.box.floor = cli::parse_double("--box-floor", arg); break;
+      case kBox:
+        spec.box.size = vec3("--box-size", arg);
+        have_box = true;
+        break;
+      case kBoxWall:
+        spec.box.wall = cli::parse_double("--box-wall", arg);
+        have_wall = true;
+        break;
+      case kBoxFloor:
+        spec.box.floor = cli::parse_double("--box-floor", arg);
+        have_floor = true;
+        break;
       case kGround:
         spec.ground_z = cli::parse_double("--ground-z", arg);
         have_ground = true;
@@ -283,6 +292,22 @@ int body(int argc, char** argv) {
                                             " has no target (planned from --q/--dq); give --target X,Y,Z");
     targets.push_back(t);
   }
+  // the scene the throws were planned around (throw-plan records it); given options override it
+  std::string scene_note;
+  if (file.meta.scene && !flips) {
+    const throwkit::scene::SceneRecord& rec = *file.meta.scene;
+    spec.mount = rec.scene.mount;
+    std::string overridden;
+    if (!have_box) spec.box.size = rec.scene.box.size; else overridden += " --box-size";
+    if (!have_wall) spec.box.wall = rec.scene.box.wall; else overridden += " --box-wall";
+    if (!have_floor) spec.box.floor = rec.scene.box.floor; else overridden += " --box-floor";
+    if (!have_ground) spec.ground_z = rec.ground_z; else overridden += " --ground-z";
+    have_ground = true;
+    scene_note = std::string("the scene recorded in ") + input + " (" + throwkit::scene::mount_kind_name(rec.scene.mount.kind) +
+                 " " + throwkit::format_double(rec.scene.mount.size.x()) + " x " +
+                 throwkit::format_double(rec.scene.mount.size.y()) + " m, ground z = " +
+                 throwkit::format_double(spec.ground_z) + " m)" + (overridden.empty() ? "" : ", overridden by" + overridden);
+  }
   if (!have_ground && !flips) spec.ground_z = sim::default_ground_z(lowest, spec.box);
   sim::check_scene(spec);
   // A box the user placed (--target) that cannot stand is their mistake (exit 2). In a batch, a
@@ -292,11 +317,11 @@ int body(int argc, char** argv) {
   std::vector<std::string> skip_lines;  // printed once the batch is known to go on (else one error line)
   for (std::size_t k = 0; k < targets.size() && !flips; ++k) {
     if (have_target) {
-      sim::check_box_placement(targets[k], spec.box, spec.ground_z);
+      sim::check_box_placement(targets[k], spec);
       continue;
     }
     try {
-      sim::check_box_placement(targets[k], spec.box, spec.ground_z);
+      sim::check_box_placement(targets[k], spec);
     } catch (const throwkit::Error& e) {
       if (first_reason.empty()) first_reason = e.what();
       skip_lines.push_back("throw-sim: throw " + std::to_string(k + bo.first_index) + " (row " +
@@ -377,9 +402,13 @@ int body(int argc, char** argv) {
                  flips ? "of the base centre at touchdown" : "at the target height", s.median_error, s.p95_error,
                  s.max_error, s.crossed, flips ? "touched down" : "crossed it",
                  skipped ? (", " + std::to_string(skipped) + " throws skipped (box refused)").c_str() : "");
+    if (!scene_note.empty()) std::fprintf(stderr, "throw-sim: scene: %s\n", scene_note.c_str());
     if (s.hit_arm)
       std::fprintf(stderr, "throw-sim: in %ld trials the %s touched the arm again after the release (column hit_arm)\n",
                    s.hit_arm, flips ? "bottle" : "ball");
+    if (s.arm_contact)
+      std::fprintf(stderr, "throw-sim: in %ld trials the arm touched the mount, the ground or the box (column arm_contact)\n",
+                   s.arm_contact);
     if (s.breached)
       std::fprintf(stderr,
                    "throw-sim: warning: in %ld trials the ball sank through the box floor or a wall (MuJoCo's soft "

@@ -241,14 +241,7 @@ int body(int argc, char** argv) {
     std::fprintf(stderr, "throw-traj: no feasible trajectory in %zu release states; nothing written\n", rows.size());
     return static_cast<int>(Exit::no_solution);
   }
-  tj::TrajectoryMeta m;
-  m.robot = robot.urdf_path();
-  m.robot_sha256 = robot.urdf_sha256();
-  m.limits = setup.limits_path;
-  m.limits_sha256 = throwkit::sha256_file_hex(setup.limits_path);
-  m.base = robot.base_link();
-  m.tip = robot.tip_link();
-  m.command = cli::command_line(argc, argv);
+  tj::TrajectoryMeta m = tj::trajectory_meta_for(robot, setup.limits_path, "throw-traj", cli::command_line(argc, argv));
   m.rate = rate;
   m.release_delay = delay;
   m.cartesian = cartesian;

@@ -6,6 +6,7 @@
 #include "cli/streams.hpp"
 #include "throwkit/core/thread_pool.hpp"
 #include "throwkit/core/value_error.hpp"
+#include "throwkit/robot/robot_provenance.hpp"
 
 namespace throwkit::cli {
 
@@ -47,17 +48,32 @@ void RobotOptions::help(std::FILE* out) {
   line(out, "      --tip LINK", "chain tip link (alias --tip-link) [the profile's tip_link]");
 }
 
-RobotSetup RobotOptions::load() const {
+namespace {
+
+// --robot and --limits as paths: a shipped robot's name also picks its profile. A bare word that
+// is neither a file nor a shipped robot: say which names exist.
+std::pair<std::string, std::string> robot_paths(const std::string& robot, const std::string& limits) {
   const std::string urdf = resolve_robot(robot);
   const bool named = urdf != robot;
-  // A bare word that is neither a file nor a shipped robot: say which names exist.
   if (!named && !robot.empty() && robot.find_first_of("/.") == std::string::npos &&
       !std::filesystem::exists(robot)) {
     std::string known;
     for (const std::string& name : shipped_robots()) known += (known.empty() ? "" : ", ") + name;
     throw file_error(robot, "no such file, nor a shipped robot (" + known + ")");
   }
-  const std::string profile = limits.empty() && named ? resolve_limits(robot) : resolve_limits(limits);
+  return {urdf, limits.empty() && named ? resolve_limits(robot) : resolve_limits(limits)};
+}
+
+}  // namespace
+
+RobotSetup RobotOptions::load_for(const std::vector<std::pair<std::string, std::string>>& meta,
+                                  const std::string& file) const {
+  const auto [urdf, profile] = robot_paths(robot, limits);
+  return robot_for_file(meta, file, urdf, profile, base, tip);
+}
+
+RobotSetup RobotOptions::load() const {
+  const auto [urdf, profile] = robot_paths(robot, limits);
   try {
     return load_robot_with_profile(urdf, profile, base, tip);
   } catch (const ValueError& e) {

@@ -24,6 +24,9 @@ class RobotOptions : public OptionGroup {
   static void help(std::FILE* out);
   //! Loads the limits profile, then the robot's chain base -> tip (load_robot_with_profile).
   RobotSetup load() const;
+  //! The robot a file was made for (robot_for_file): its recorded robot, profile and chain unless
+  //! the options name others, which must then be the recorded ones (SHA-256).
+  RobotSetup load_for(const std::vector<std::pair<std::string, std::string>>& meta, const std::string& file) const;
 };
 
 //! --threads N: worker threads, default 0 = every core (thread_count()).

@@ -45,4 +45,20 @@ LineKind parse_target_line(const std::string& line, Eigen::Vector3d* target, std
   return LineKind::target;
 }
 
+std::vector<TargetInput> read_target_lines(std::istream& in) {
+  std::vector<TargetInput> out;
+  std::string line;
+  for (long no = 1; std::getline(in, line); ++no) {
+    TargetInput t;
+    t.line = no;
+    switch (parse_target_line(line, &t.target, &t.error)) {
+      case LineKind::skip: continue;
+      case LineKind::bad: t.target.setConstant(std::numeric_limits<double>::quiet_NaN()); break;
+      case LineKind::target: break;
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
 }  // namespace throwkit::query

@@ -1,6 +1,8 @@
 #include "throwkit/query/throwset.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 #include "throwkit/core/error.hpp"
 #include "throwkit/query/throw_table.hpp"
@@ -54,6 +56,25 @@ const char* method_name(Method m) {
     case Method::mobile: return "mobile";
   }
   return "?";
+}
+
+ThrowsetRun throwset_run_for(tkb::Provenance provenance, const std::string& tool, const std::string& command,
+                             const std::string& hedgehog, const std::string& brt_path, const brt::BrtFile& brt,
+                             const ThrowLimits& limits, const QueryOptions& options) {
+  ThrowsetRun run;
+  run.provenance = std::move(provenance);
+  run.provenance.tool = tool;
+  run.provenance.command = command;
+  run.hedgehog = hedgehog;
+  run.brt = brt_path;
+  run.gravity = brt.gravity;
+  run.drag = brt.drag;
+  run.dynamics = brt.dynamics;
+  run.cartesian_limit = std::isfinite(limits.speed_cap);
+  run.cap = limits.speed_cap;
+  run.rotation_cap = limits.rotation_cap;
+  run.options = options;
+  return run;
 }
 
 void write_throwset(const std::string& path, const ThrowsetRun& run, const std::vector<TargetResult>& results,

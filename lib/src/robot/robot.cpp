@@ -90,6 +90,43 @@ struct PendingSegment {
   KDL::Frame f_tip;  // segment root -> child link frame at q = 0 (+ folded fixed joints)
 };
 
+// The collision elements of a URDF link, in its frame.
+std::vector<LinkCollision> collisions_of(const urdf::LinkConstSharedPtr& link) {
+  std::vector<LinkCollision> out;
+  std::vector<urdf::CollisionSharedPtr> all = link->collision_array;
+  if (all.empty() && link->collision) all.push_back(link->collision);
+  for (const urdf::CollisionSharedPtr& c : all) {
+    if (!c || !c->geometry) continue;
+    LinkCollision lc;
+    lc.origin = to_kdl(c->origin);
+    switch (c->geometry->type) {
+      case urdf::Geometry::SPHERE:
+        lc.type = LinkCollision::Type::sphere;
+        lc.size.x() = std::static_pointer_cast<urdf::Sphere>(c->geometry)->radius;
+        break;
+      case urdf::Geometry::BOX: {
+        const auto& d = std::static_pointer_cast<urdf::Box>(c->geometry)->dim;
+        lc.type = LinkCollision::Type::box;
+        lc.size = Eigen::Vector3d(d.x, d.y, d.z);
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto cyl = std::static_pointer_cast<urdf::Cylinder>(c->geometry);
+        lc.type = LinkCollision::Type::cylinder;
+        lc.size = Eigen::Vector3d(cyl->radius, cyl->length, 0);
+        break;
+      }
+      default:
+        lc.type = LinkCollision::Type::mesh;
+        if (c->geometry->type == urdf::Geometry::MESH)
+          lc.mesh = std::static_pointer_cast<urdf::Mesh>(c->geometry)->filename;
+        break;
+    }
+    out.push_back(lc);
+  }
+  return out;
+}
+
 }  // namespace
 
 RobotModel RobotModel::load(const std::string& urdf_path, const std::string& base_link,
@@ -124,6 +161,11 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
   std::vector<PendingSegment> segments;
   std::vector<double> q_min, q_max, dq_max;
   KDL::Frame pending = KDL::Frame::Identity();  // fixed joints before the first movable one
+  // Each path link's frame relative to its segment's root-with-joint frame (offsets are fixed
+  // once the segments' folded tip frames are known, below).
+  std::vector<KDL::Frame> rel;
+  m.path_links_.push_back({base_link, -1, KDL::Frame::Identity(), collisions_of(model->getLink(base_link))});
+  rel.push_back(KDL::Frame::Identity());
   for (const urdf::JointConstSharedPtr& j : path) {
     const KDL::Frame origin = to_kdl(j->parent_to_joint_origin_transform);
     const std::string where = "joint '" + j->name + "'";
@@ -133,6 +175,9 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
         pending = pending * origin;
       else
         segments.back().f_tip = segments.back().f_tip * origin;
+      m.path_links_.push_back({j->child_link_name, static_cast<int>(segments.size()) - 1, KDL::Frame::Identity(),
+                               collisions_of(model->getLink(j->child_link_name))});
+      rel.push_back(segments.empty() ? pending : segments.back().f_tip);
       continue;
     }
     if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS)
@@ -159,6 +204,9 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
     // The joint rotates about its axis through its origin, both in the segment root frame.
     const KDL::Frame f = pending * origin;
     segments.push_back({j->child_link_name, KDL::Joint(j->name, f.p, f.M * axis, KDL::Joint::RotAxis), f});
+    m.path_links_.push_back({j->child_link_name, static_cast<int>(segments.size()) - 1, KDL::Frame::Identity(),
+                             collisions_of(model->getLink(j->child_link_name))});
+    rel.push_back(f);
     pending = KDL::Frame::Identity();
     q_min.push_back(j->limits->lower);
     q_max.push_back(j->limits->upper);
@@ -169,6 +217,10 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
     throw file_error(urdf_path, "no revolute joint between '" + base_link + "' and '" + tip_link + "'");
 
   for (const PendingSegment& s : segments) m.chain_.addSegment(KDL::Segment(s.link, s.joint, s.f_tip));
+  for (size_t i = 0; i < m.path_links_.size(); ++i) {
+    ChainLink& l = m.path_links_[i];
+    l.offset = l.segment < 0 ? rel[i] : segments[static_cast<size_t>(l.segment)].f_tip.Inverse() * rel[i];
+  }
   const auto n = static_cast<Eigen::Index>(q_min.size());
   m.limits_.q_min = Eigen::Map<const Eigen::VectorXd>(q_min.data(), n);
   m.limits_.q_max = Eigen::Map<const Eigen::VectorXd>(q_max.data(), n);

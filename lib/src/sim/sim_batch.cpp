@@ -114,6 +114,7 @@ BatchSummary summarize(const std::vector<TrialResult>& results, std::size_t thro
     if (r.outcome.in_box || r.outcome.upright) ++in[k];
     if (r.outcome.breach) ++s.breached;
     if (r.outcome.hit_arm) ++s.hit_arm;
+    if (r.outcome.arm_contact) ++s.arm_contact;
     if (r.outcome.crossed) {
       ++s.crossed;
       errors.push_back(r.outcome.land_error);

@@ -22,7 +22,8 @@ std::vector<std::string> result_columns() {
           "plan_x",     "plan_y",     "plan_z",     "vx",         "vy",         "vz",         "plan_vx",
           "plan_vy",    "plan_vz",    "plan_dir_tcp_x", "plan_dir_tcp_y", "plan_dir_tcp_z", "finger_axis_z", "speed_ratio", "angle_err_deg", "wx",     "wy",         "wz",
           "plan_wx",    "plan_wy",    "plan_wz",    "cross_x",    "cross_y",    "land_error", "first_hit",
-          "rest_x",     "rest_y",     "rest_z",     "settled",    "in_box",     "breach",     "hit_arm",    "tilt_deg",   "upright",    "t_end",      "steps"};
+          "rest_x",     "rest_y",     "rest_z",     "settled",    "in_box",     "breach",     "hit_arm",    "tilt_deg",   "upright",    "t_end",      "steps",
+          "arm_contact", "arm_contact_t", "arm_contact_geom1", "arm_contact_geom2"};
 }
 
 std::vector<double> result_numbers(const TrialResult& r, long row) {
@@ -37,7 +38,8 @@ std::vector<double> result_numbers(const TrialResult& r, long row) {
           o.w_plan.y(), o.w_plan.z(), o.cross.x(), o.cross.y(), o.land_error, static_cast<double>(o.first_hit),
           o.rest.x(), o.rest.y(), o.rest.z(), o.settled ? 1.0 : 0.0, o.in_box ? 1.0 : 0.0, o.breach ? 1.0 : 0.0, o.hit_arm ? 1.0 : 0.0, kDeg * o.tilt,
           std::isnan(o.tilt) ? nan : (o.upright ? 1.0 : 0.0), o.t_end,
-          static_cast<double>(o.steps)};
+          static_cast<double>(o.steps), o.arm_contact ? 1.0 : 0.0, o.t_arm_contact,
+          static_cast<double>(o.arm_contact_geom[0]), static_cast<double>(o.arm_contact_geom[1])};
 }
 
 std::vector<Cell> result_cells(const TrialResult& r, long row) {
@@ -48,10 +50,14 @@ std::vector<Cell> result_cells(const TrialResult& r, long row) {
     const std::string& name = cols[i];
     if (name == "first_hit")
       c.push_back(Cell::of_text(first_hit_name(r.outcome.first_hit)));
+    else if (name == "arm_contact_geom1" || name == "arm_contact_geom2")
+      c.push_back(r.outcome.arm_contact ? Cell::of_text(r.outcome.arm_contact_name[name.back() - '1']) : Cell());
+    else if (name == "arm_contact_t" && std::isnan(v[i]))
+      c.emplace_back();
     else if ((name == "upright" || name == "tilt_deg") && std::isnan(v[i]))
       c.emplace_back();  // a ball has no such outcome
     else if (name == "throw" || name == "row" || name == "trial" || name == "steps" || name == "settled" ||
-             name == "in_box" || name == "upright" || name == "breach" || name == "hit_arm")
+             name == "in_box" || name == "upright" || name == "breach" || name == "hit_arm" || name == "arm_contact")
       c.push_back(Cell::of_integer(static_cast<long long>(v[i])));
     else
       c.push_back(v[i]);

@@ -9,9 +9,10 @@ namespace {
 tkb::Schema make() {
   using tkb::MetaType;
   const std::vector<tkb::ArraySpec> arrays = {
-      {"results", tkb::DType::f64, 2, "[N, 50]", {},
+      {"results", tkb::DType::f64, 2, "[N, 54]", {},
        "throw-sim's CSV columns (docs/sim.md), `first_hit` as a code (0 none, 1 box_floor, 2 box_wall, 3 "
-       "ground), `settled`, `in_box`, `breach`, `hit_arm` and `upright` as 0/1 (`upright` and `tilt_deg` NaN for a ball)",
+       "ground), `settled`, `in_box`, `breach`, `hit_arm`, `arm_contact` and `upright` as 0/1 (`upright` and "
+       "`tilt_deg` NaN for a ball), `arm_contact_geom1`/`2` as MuJoCo geom ids (-1: none; the CSV names them)",
        "", "one row per simulated trial, in (throw, trial) order"},
   };
   const std::vector<tkb::KeySpec> keys = {

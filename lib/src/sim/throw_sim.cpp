@@ -137,11 +137,47 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
     out.v_release = object_vel();
     out.w_release = object_spin_world(m, d_, qo, vo);
   };
+  // the first contact of an arm geom with the scenery (mount, ground, box) among this step's contacts
+  const auto note_arm_contact = [&](double t) {
+    if (out.arm_contact) return;
+    for (int c = 0; c < d_->ncon; ++c) {
+      const mjContact& con = d_->contact[c];
+      const GeomRole r1 = model_.geom_role_[static_cast<std::size_t>(con.geom1)];
+      const GeomRole r2 = model_.geom_role_[static_cast<std::size_t>(con.geom2)];
+      const auto armish = [](GeomRole r) { return r == GeomRole::arm || r == GeomRole::hand_probe; };
+      const auto scenery = [](GeomRole r) {
+        return r == GeomRole::ground || r == GeomRole::mount || r == GeomRole::box_floor || r == GeomRole::box_wall;
+      };
+      if ((armish(r1) && scenery(r2)) || (armish(r2) && scenery(r1))) {
+        out.arm_contact = true;
+        out.t_arm_contact = t;
+        out.arm_contact_geom[0] = armish(r1) ? con.geom1 : con.geom2;
+        out.arm_contact_geom[1] = armish(r1) ? con.geom2 : con.geom1;
+        for (int e = 0; e < 2; ++e) {
+          const char* name = mj_id2name(m, mjOBJ_GEOM, out.arm_contact_geom[e]);
+          out.arm_contact_name[e] = name ? name : "geom" + std::to_string(out.arm_contact_geom[e]);
+        }
+        return;
+      }
+    }
+  };
   // While held, the ball's state is the hand's and nothing else moves freely: without a trace the
   // run starts one step before the hold ends (the same outcome up to rounding: MuJoCo warm-starts
-  // its solver from the previous step).
+  // its solver from the previous step). The arm's own contacts with the scenery before that are
+  // found by MuJoCo's collision detection at every step of the playback, without stepping.
   long k = trace ? 0 : std::max(0L, static_cast<long>(std::floor(out.t_open / dt)) - 1);
   const long k0 = k;
+  for (long j = 0; j < k0; ++j) {
+    const double t = static_cast<double>(j) * dt;
+    const trajectory::ArmState st = tr.at(rate * t);
+    for (int i = 0; i < n; ++i) d_->qpos[model_.arm_qpos_[static_cast<std::size_t>(i)]] = st.q[i];
+    for (int f = 0; f < 2; ++f) d_->qpos[model_.finger_qpos_[f]] = r_hold;
+    mj_kinematics(m, d_);
+    mj_collision(m, d_);
+    note_arm_contact(t);
+    if (out.arm_contact) break;
+  }
+  mj_resetData(m, d_);
   for (;; ++k) {
     const double t = static_cast<double>(k) * dt;
     const trajectory::ArmState st = tr.at(rate * t);
@@ -178,6 +214,7 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
     prev_pos = object_pos();
     mj_step(m, d_);
     const double tn = t + dt;
+    note_arm_contact(t);
     if (!freed) continue;
 
     // contacts of this step (detected at t)

@@ -6,6 +6,7 @@
 
 #include "throwkit/core/error.hpp"
 #include "throwkit/io/provenance.hpp"
+#include "throwkit/io/sha256.hpp"
 #include "throwkit/trajectory/trajectory_schema.hpp"
 
 namespace throwkit::trajectory {
@@ -22,6 +23,20 @@ constexpr int kScalars = sizeof(kScalarCols) / sizeof(kScalarCols[0]);
 const std::vector<std::string> kPieceCols = {"throw", "joint", "t0", "dt", "q", "dq", "ddq", "jerk"};
 
 }  // namespace
+
+TrajectoryMeta trajectory_meta_for(const RobotModel& robot, const std::string& limits_path, const std::string& tool,
+                                   const std::string& command) {
+  TrajectoryMeta m;
+  m.robot = robot.urdf_path();
+  m.robot_sha256 = robot.urdf_sha256();
+  m.limits = limits_path;
+  m.limits_sha256 = sha256_file_hex(limits_path);
+  m.base = robot.base_link();
+  m.tip = robot.tip_link();
+  m.tool = tool;
+  m.command = command;
+  return m;
+}
 
 std::vector<std::string> trajectory_throw_columns(int dof) {
   std::vector<std::string> c(kScalarCols, kScalarCols + kScalars);
@@ -66,6 +81,7 @@ tkb::SchemaWriter make_trajectory_writer(const std::vector<TrajectoryRecord>& re
   w.set_meta("cartesian_limit", meta.cartesian);
   w.set_meta("dof", n);
   w.set_meta("count", static_cast<long>(records.size()));
+  if (meta.scene) scene::write_scene_meta(w, *meta.scene);
   w.add_array("throws", rows.data(), {static_cast<int64_t>(records.size()), static_cast<int64_t>(cols.size())}, cols);
   w.add_array("pieces", pieces.data(), {static_cast<int64_t>(pieces.size() / 8), 8}, kPieceCols);
   return w;
@@ -86,6 +102,7 @@ TrajectoryFile read_trajectory_file(const std::string& path) {
   m.rate = f.meta_double("rate");
   m.release_delay = f.meta_double("release_delay");
   m.cartesian = f.meta_required("cartesian_limit") == "true";
+  m.scene = scene::read_scene_meta(f);
   const double dof_d = f.meta_double("dof");
   if (!(dof_d >= 1 && dof_d <= 64) || dof_d != std::floor(dof_d))
     throw file_error(path, "metadata 'dof' must be a joint count, got " + f.meta_required("dof"));

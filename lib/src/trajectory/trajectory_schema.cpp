@@ -1,6 +1,7 @@
 #include "throwkit/trajectory/trajectory_schema.hpp"
 
 #include "throwkit/io/provenance.hpp"
+#include "throwkit/scene/scene_meta.hpp"
 #include "throwkit/trajectory/trajectory_file.hpp"
 
 namespace throwkit::trajectory {
@@ -26,13 +27,14 @@ tkb::Schema make() {
         {"jerk", "rad/s^3", "constant jerk of the piece"}},
        "", "", "constant-jerk pieces, back to back per joint from t0 = 0; a joint is at rest after its last"},
   };
-  const std::vector<tkb::KeySpec> keys = {
+  std::vector<tkb::KeySpec> keys = {
       {"rate", MetaType::real, "Hz", "sample rate the release instant is aligned to"},
       {"release_delay", MetaType::real, "s", "gripper open command lead before the release"},
       {"cartesian_limit", MetaType::boolean, "", "whether the Cartesian limits were enforced"},
       {"dof", MetaType::integer, "", "joints `n`"},
       {"count", MetaType::integer, "", "rows of `throws`"},
   };
+  for (const tkb::KeySpec& k : scene::scene_keys()) keys.push_back(k);
   return tkb::schema_with_provenance(kKindTrajectory, true, arrays, keys);
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "throwkit/io/provenance.hpp"
+#include "throwkit/brt/brt_file.hpp"
 #include "throwkit/io/schema.hpp"
 #include "throwkit/query/throw_query.hpp"
 
@@ -27,6 +28,11 @@ struct ThrowsetRun {
   double cap = INFINITY, rotation_cap = INFINITY;  //!< [m/s], [rad/s]
   QueryOptions options;
 };
+
+//! A run's description from its parts (cartesian_limit: a finite speed cap).
+ThrowsetRun throwset_run_for(tkb::Provenance provenance, const std::string& tool, const std::string& command,
+                             const std::string& hedgehog, const std::string& brt_path, const brt::BrtFile& brt,
+                             const ThrowLimits& limits, const QueryOptions& options);
 
 //! Writes every throw of `results` (row order: target, then best first) atomically.
 void write_throwset(const std::string& path, const ThrowsetRun& run, const std::vector<TargetResult>& results,

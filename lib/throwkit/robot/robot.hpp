@@ -36,6 +36,25 @@ struct LimitsProfile {
   static LimitsProfile load(const std::string& path);
 };
 
+//! A collision element of a link as its URDF gives it, in the link's frame.
+struct LinkCollision {
+  enum class Type { sphere, box, cylinder, mesh };
+  Type type = Type::sphere;
+  KDL::Frame origin;                            //!< link frame -> the element's frame
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  //!< sphere (r, 0, 0), box (x, y, z), cylinder (r, length, 0) [m]
+  std::string mesh;                             //!< the mesh's file name (Type::mesh)
+};
+
+//! A link on the path from the chain's base link to its tip link and what moves it: at joint
+//! configuration q its frame is (pose of chain segments 0..segment at q) * offset, or offset
+//! itself (in the base frame) when segment is -1 (the link is fixed to the base).
+struct ChainLink {
+  std::string name;
+  int segment = -1;   //!< 0-based chain segment (movable joint) whose tip frame carries the link
+  KDL::Frame offset;  //!< that segment's tip frame -> the link's frame
+  std::vector<LinkCollision> collisions;
+};
+
 //! A serial chain from a URDF. Immutable after load; share it between threads freely.
 class RobotModel {
  public:
@@ -49,6 +68,8 @@ class RobotModel {
   const KDL::Chain& chain() const { return chain_; }
   const JointLimits& limits() const { return limits_; }
   const std::vector<std::string>& joint_names() const { return joint_names_; }
+  //! Every link from the base link to the tip link, in order, with its collision elements.
+  const std::vector<ChainLink>& path_links() const { return path_links_; }
   const std::string& urdf_path() const { return urdf_path_; }
   const std::string& urdf_sha256() const { return urdf_sha256_; }  //!< hex digest of the file
   const std::string& base_link() const { return base_link_; }
@@ -58,6 +79,7 @@ class RobotModel {
   KDL::Chain chain_;
   JointLimits limits_;
   std::vector<std::string> joint_names_;
+  std::vector<ChainLink> path_links_;
   std::string urdf_path_, urdf_sha256_, base_link_, tip_link_;
 };
 

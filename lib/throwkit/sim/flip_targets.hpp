@@ -10,7 +10,7 @@
 
 #include "throwkit/flip/flipset.hpp"
 #include "throwkit/robot/robot.hpp"
-#include "throwkit/sim/scene.hpp"
+#include "throwkit/sim/mjcf_scene.hpp"
 #include "throwkit/trajectory/trajectory_file.hpp"
 
 namespace throwkit::sim {

@@ -64,6 +64,7 @@ struct BatchSummary {
   long trials = 0, in_box = 0, crossed = 0;
   long upright = 0;   //!< trials whose bottle stands (ThrowOutcome::upright)
   long hit_arm = 0;   //!< trials whose object touched the arm again after the release
+  long arm_contact = 0;  //!< trials whose arm touched the mount, the ground or the box
   long breached = 0;  //!< trials whose ball sank through a box slab (ThrowOutcome::breach)
   //! Landing error at the target height (a bottle: where it touches the ground) [m].
   double median_error = 0, p95_error = 0, max_error = 0;

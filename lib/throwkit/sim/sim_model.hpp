@@ -9,14 +9,15 @@
 #include <Eigen/Core>
 
 #include "throwkit/robot/robot.hpp"
-#include "throwkit/sim/scene.hpp"
+#include "throwkit/sim/mjcf_scene.hpp"
 
 struct mjModel_;
 
 namespace throwkit::sim {
 
 //! What a geom is to the throw.
-enum class GeomRole { object, arm, box_floor, box_wall, ground };
+//! arm: touches the object (and the scenery); hand_probe: the planner's hand capsules, scenery only.
+enum class GeomRole { object, arm, hand_probe, box_floor, box_wall, ground, mount };
 
 //! Owns one mjModel. Immutable after construction except move_box(); copy it for another thread.
 class SimModel {

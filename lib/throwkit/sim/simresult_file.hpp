@@ -7,7 +7,7 @@
 
 #include "throwkit/io/provenance.hpp"
 #include "throwkit/io/schema.hpp"
-#include "throwkit/sim/scene.hpp"
+#include "throwkit/sim/mjcf_scene.hpp"
 #include "throwkit/sim/sim_batch.hpp"
 
 namespace throwkit::sim {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -96,6 +97,13 @@ struct ThrowOutcome {
   //! onto the robot); t_hit_arm: the first such contact [s] (NaN without one).
   bool hit_arm = false;
   double t_hit_arm = std::numeric_limits<double>::quiet_NaN();
+  //! An arm shape (link capsule, gripper geom or hand capsule) touched the mount, the ground or the
+  //! box at some step of the whole trajectory (a kinematic playback cannot be pushed away: a
+  //! failure, not a deflection); the first such contact's time [s] and MuJoCo geom ids (-1: none).
+  bool arm_contact = false;
+  double t_arm_contact = std::numeric_limits<double>::quiet_NaN();
+  int arm_contact_geom[2] = {-1, -1};
+  std::string arm_contact_name[2];  //!< their names (the arm's first)
   //! A bottle's axis at the end from the downward vertical [rad] (NaN for a ball), and whether it
   //! rested within ObjectSpec::upright_tol of it: it stands on its base.
   double tilt = std::numeric_limits<double>::quiet_NaN();

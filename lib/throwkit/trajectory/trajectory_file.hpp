@@ -2,6 +2,7 @@
 // summary row per throw (docs/FORMAT.md, docs/trajectory.md; schema in trajectory_schema.hpp).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,6 +10,7 @@
 
 #include "throwkit/io/schema.hpp"
 #include "throwkit/io/tkb.hpp"
+#include "throwkit/scene/scene_meta.hpp"
 #include "throwkit/trajectory/throw_trajectory.hpp"
 
 namespace throwkit::trajectory {
@@ -23,7 +25,13 @@ struct TrajectoryMeta {
   double rate = 1000;           //!< sample rate the release instant is aligned to [Hz]
   double release_delay = 0;     //!< gripper command lead [s]
   bool cartesian = true;        //!< built with the Cartesian limits enforced
+  std::optional<scene::SceneRecord> scene;  //!< the scene planned around (throw-plan), if any
 };
+
+//! The robot part of the metadata: `robot`'s URDF, the profile at `limits_path` (hashed here),
+//! the chain's links; the tool's name and command line.
+TrajectoryMeta trajectory_meta_for(const RobotModel& robot, const std::string& limits_path, const std::string& tool,
+                                   const std::string& command);
 
 //! One planned throw with its input row.
 struct TrajectoryRecord {

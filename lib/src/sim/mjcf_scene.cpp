@@ -1,5 +1,5 @@
 // The scene as MJCF text. Geometry choices and their sources: docs/sim.md.
-#include "throwkit/sim/scene.hpp"
+#include "throwkit/sim/mjcf_scene.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -9,6 +9,7 @@
 
 #include "throwkit/core/format.hpp"
 #include "throwkit/core/value_error.hpp"
+#include "throwkit/scene/arm_shapes.hpp"
 
 namespace throwkit::sim {
 
@@ -23,8 +24,13 @@ constexpr double kPadHalf[3] = {0.01, 0.004, 0.011};  // pad half sizes x, y (th
 constexpr double kPadCentreZ = -0.0036;                // pad centre's z in the TCP frame
 constexpr double kFingerHalf[3] = {0.01, 0.006, 0.027};
 constexpr double kHandHalf[3] = {0.03, 0.1, 0.033};    // hand housing below the finger roots
-// Collision groups: arm (2) and scenery (4) touch only the object (1).
-constexpr const char* kArmBits = "contype=\"2\" conaffinity=\"0\"";
+// Collision groups: the object (1) touches the arm (2) and the scenery (4); the arm's links touch
+// the scenery too (a kinematic playback cannot be pushed away: throw-sim reports such a contact);
+// the gripper's geoms touch the object and the scenery; the planner's hand capsules (8) only the
+// scenery; links that sit on the mount only the object.
+constexpr const char* kArmBits = "contype=\"2\" conaffinity=\"4\"";
+constexpr const char* kOnMountBits = "contype=\"2\" conaffinity=\"0\"";
+constexpr const char* kHandProbeBits = "contype=\"8\" conaffinity=\"4\"";
 constexpr const char* kSceneryBits = "contype=\"4\" conaffinity=\"0\"";
 constexpr const char* kObjectBits = "contype=\"1\" conaffinity=\"6\"";
 // Kinematic playback: the arm's joints get a large armature so that within one step a contact
@@ -42,14 +48,27 @@ std::string quat(const KDL::Rotation& r) {
 }
 
 // A capsule from a to b (a sphere when they coincide), in the current body's frame.
-void link_geom(std::ostringstream& o, const std::string& name, const KDL::Vector& a, const KDL::Vector& b,
-               double radius) {
-  if ((b - a).Norm() < 1e-6)
-    o << "<geom name=\"" << name << "\" type=\"sphere\" size=\"" << num(radius) << "\" pos=\"" << vec(a) << "\" "
-      << kArmBits << "/>\n";
+void link_geom(std::ostringstream& o, const std::string& name, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+               double radius, const char* bits) {
+  const KDL::Vector ka(a.x(), a.y(), a.z()), kb(b.x(), b.y(), b.z());
+  if ((b - a).norm() < 1e-6)
+    o << "<geom name=\"" << name << "\" type=\"sphere\" size=\"" << num(radius) << "\" pos=\"" << vec(ka) << "\" "
+      << bits << "/>\n";
   else
-    o << "<geom name=\"" << name << "\" type=\"capsule\" size=\"" << num(radius) << "\" fromto=\"" << vec(a) << " "
-      << vec(b) << "\" " << kArmBits << "/>\n";
+    o << "<geom name=\"" << name << "\" type=\"capsule\" size=\"" << num(radius) << "\" fromto=\"" << vec(ka) << " "
+      << vec(kb) << "\" " << bits << "/>\n";
+}
+
+// The planner's capsules of chain segment `segment` (-1: the base, in the world) in that body's frame.
+void arm_geoms(std::ostringstream& o, const scene::ArmShapes& shapes, int segment) {
+  for (size_t i = 0; i < shapes.shapes().size(); ++i) {
+    const scene::ArmShape& s = shapes.shapes()[i];
+    if (s.ball || s.segment != segment) continue;
+    Eigen::Vector3d a, b;
+    shapes.in_segment_frame(static_cast<int>(i), a, b);
+    const char* bits = s.fingers || s.hand ? kHandProbeBits : shapes.on_mount(static_cast<int>(i)) ? kOnMountBits : kArmBits;
+    link_geom(o, s.name, a, b, s.r, bits);
+  }
 }
 
 void box_geom(std::ostringstream& o, const std::string& name, double x, double y, double z, double hx, double hy,
@@ -145,20 +164,11 @@ void check_scene(const SceneSpec& s) {
           "contact dimensionality must be 1, 3, 4 or 6, got " + std::to_string(c.condim));
 }
 
-double default_ground_z(double lowest_target_z, const BoxSpec& box) {
-  return std::min(lowest_target_z - box.size.z() - box.floor - 0.1, 0.0);
-}
-
-void check_box_placement(const Eigen::Vector3d& t, const BoxSpec& box, double ground_z) {
-  const double hx = box.size.x() / 2 + box.wall, hy = box.size.y() / 2 + box.wall;
-  // distance from the base axis to the box's outer footprint
-  const double dx = std::max(std::abs(t.x()) - hx, 0.0), dy = std::max(std::abs(t.y()) - hy, 0.0);
-  const std::string where = "box of outer size " + g6(2 * hx) + " x " + g6(2 * hy) + " m at target (" + g6(t.x()) +
-                            ", " + g6(t.y()) + ", " + g6(t.z()) + ")";
-  if (std::hypot(dx, dy) < kBaseRadius)
-    throw ValueError("box_size", where + " intersects the robot base (radius " + g6(kBaseRadius) + " m about x = y = 0)");
-  if (t.z() - box.size.z() - box.floor < ground_z)
-    throw ValueError("ground_z", where + " reaches below the ground at z = " + g6(ground_z) + " m");
+void check_box_placement(const Eigen::Vector3d& t, const SceneSpec& spec) {
+  scene::Scene world;
+  world.mount = spec.mount;
+  world.box = spec.box;
+  scene::check_box_placement(t, world, spec.ground_z);
 }
 
 std::string scene_mjcf(const RobotModel& robot, const SceneSpec& s, const Eigen::Vector3d& t) {
@@ -185,13 +195,19 @@ std::string scene_mjcf(const RobotModel& robot, const SceneSpec& s, const Eigen:
     box_geom(o, "box_wall_yn", t.x(), t.y() - hy - w / 2, t.z() - h / 2, hx, w / 2, h / 2, kSceneryBits);
   }
 
+  // the mount: a block from the ground up to the base plane z = 0 (none when the ground is the base plane)
+  if (s.ground_z < 0) {
+    const double mx = s.mount.size.x() / 2, my = s.mount.size.y() / 2, mz = -s.ground_z / 2;
+    box_geom(o, "mount", 0, 0, -mz, mx, my, mz, kSceneryBits);
+  }
+
   // the arm: one body per KDL segment, placed by the segment's frame at q = 0, the hinge through
-  // the joint's origin about its axis, both expressed in the body's own frame
+  // the joint's origin about its axis, both expressed in the body's own frame; its collision
+  // shapes are the planner's (scene::ArmShapes)
   const KDL::Chain& chain = robot.chain();
   const unsigned n = chain.getNrOfSegments();
-  // a link's capsule runs from its frame's origin to the next joint's origin (a joint origin is in
-  // its segment's root frame, i.e. the previous body's frame)
-  link_geom(o, "base", KDL::Vector::Zero(), chain.getSegment(0).getJoint().JointOrigin(), kLinkRadius);
+  const scene::ArmShapes shapes = scene::ArmShapes::from_robot(robot, s.link_radius, 0);
+  arm_geoms(o, shapes, -1);
   int joint = 0;
   for (unsigned i = 0; i < n; ++i) {
     const KDL::Segment& seg = chain.getSegment(i);
@@ -204,14 +220,9 @@ std::string scene_mjcf(const RobotModel& robot, const SceneSpec& s, const Eigen:
       o << "<joint name=\"arm_joint" << joint << "\" type=\"hinge\" pos=\"" << vec(inv * seg.getJoint().JointOrigin())
         << "\" axis=\"" << vec(inv.M * seg.getJoint().JointAxis()) << "\" armature=\"" << num(kArmature) << "\"/>\n";
     }
-    if (i + 1 < n) {
-      link_geom(o, "link" + std::to_string(i + 1), KDL::Vector::Zero(), chain.getSegment(i + 1).getJoint().JointOrigin(),
-                kLinkRadius);
-    } else {
-      // the last body's frame is the tip (TCP): flange capsule from the joint to the hand, the
-      // hand housing, the fingers and the TCP site
-      const KDL::Vector hand(0, 0, -kHandToTcp);
-      link_geom(o, "link" + std::to_string(i + 1), inv * seg.getJoint().JointOrigin(), hand, kLinkRadius);
+    arm_geoms(o, shapes, static_cast<int>(i));
+    if (i + 1 == n) {
+      // the last body's frame is the tip (TCP): the hand housing, the fingers and the TCP site
       box_geom(o, "hand", 0, 0, -kHandToTcp + kHandHalf[2], kHandHalf[0], kHandHalf[1], kHandHalf[2], kArmBits);
       o << "<site name=\"tcp\" pos=\"0 0 0\"/>\n";
       finger(o, "left", 1);

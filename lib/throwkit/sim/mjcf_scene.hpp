@@ -1,8 +1,9 @@
-// The physics scene of a simulated throw (docs/sim.md): the arm's kinematic tree from the same
-// KDL chain as every other tool, simple collision capsules for its links, a Franka-Hand-like
-// gripper at the chain's tip (hand housing, two prismatic fingers with pads), a free object (a
-// ball thrown into an open box whose opening is centred on the target, or a bottle flipped onto
-// the ground plane, its landing surface), and the ground plane; written as MJCF text.
+// The physics scene of a simulated throw as MJCF text (docs/sim.md): the arm's kinematic tree
+// from the same KDL chain as every other tool with the planner's own collision capsules
+// (scene/arm_shapes.hpp), a Franka-Hand-like gripper at the chain's tip (hand housing, two
+// prismatic fingers with pads), a free object (a ball thrown into an open box whose opening is
+// centred on the target, or a bottle flipped onto the ground plane, its landing surface), the
+// mount the robot stands on (scene/scene.hpp) and the ground plane.
 #pragma once
 
 #include <cmath>
@@ -12,6 +13,8 @@
 
 #include "throwkit/flip/bottle.hpp"
 #include "throwkit/robot/robot.hpp"
+#include "throwkit/scene/arm_shapes.hpp"
+#include "throwkit/scene/scene.hpp"
 
 namespace throwkit::sim {
 
@@ -40,17 +43,8 @@ struct ObjectSpec {
   double hold_radius() const { return kind == ObjectKind::ball ? radius : bottle.radius; }
 };
 
-//! The open box: inner size, its opening's centre at the target, the floor `depth` below.
-struct BoxSpec {
-  Eigen::Vector3d size{0.25, 0.25, 0.15};  //!< inner x, y extent and wall height (depth) [m]
-  double wall = 0.02;  //!< wall thickness, outside the inner size [m]
-  //! Floor thickness, below the inner floor [m]. Thick because MuJoCo's contacts are soft: with
-  //! its default solref/solimp a ball arriving at v sinks up to about v·0.007 s into a geom
-  //! (critically damped, time constant 0.02 s), and once its centre passes a slab's middle it is
-  //! pushed out of the far side. 0.1 m holds a ball of r = 0.03 m up to about 11 m/s; a 0.02 m
-  //! floor let half of the grid's throws through (docs/sim.md).
-  double floor = 0.1;
-};
+//! The open box: the scene area's (one description for planning and simulation).
+using BoxSpec = scene::TargetBox;
 
 //! The gripper: the fingers open at `finger_speed` each from holding the ball to `max_opening`.
 struct GripperSpec {
@@ -67,13 +61,11 @@ struct SceneSpec {
   ContactParams contact;
   double timestep = 0.001;  //!< [s]
   double ground_z = 0;      //!< ground plane height [m] (default_ground_z)
+  scene::Mount mount;       //!< what the robot stands on (a block from the ground to z = 0)
+  double link_radius = scene::kDefaultLinkRadius;  //!< capsules of a URDF without collision shapes [m]
   double gravity = 9.81;    //!< [m/s^2], downwards along -z
 };
 
-//! Radius of the links' collision capsules [m] (docs/sim.md).
-inline constexpr double kLinkRadius = 0.06;
-//! Radius around the base axis (x = y = 0) the robot base occupies [m].
-inline constexpr double kBaseRadius = 0.1;
 
 //! Checks every value of `spec` (ValueError naming the quantity: object_radius, object_mass,
 //! box_size, timestep, friction, solref, solimp, condim, finger_speed, ground_z, gravity, bottle,
@@ -81,20 +73,22 @@ inline constexpr double kBaseRadius = 0.1;
 //! max_opening), a bottle's axis must be across the fingers' axis (TCP y).
 void check_scene(const SceneSpec& spec);
 
-//! The ground's default height: 0.1 m below the lowest box floor, never above the base (z = 0).
-double default_ground_z(double lowest_target_z, const BoxSpec& box);
+//! The ground's default height (scene::default_ground_z).
+using scene::default_ground_z;
 
-//! A box at `target` must not intersect the robot base (a vertical cylinder of kBaseRadius about
-//! the base axis): ValueError "box_size" naming the box and the target otherwise. Its floor must be
-//! above the ground: ValueError "ground_z".
-void check_box_placement(const Eigen::Vector3d& target, const BoxSpec& box, double ground_z);
+//! A box at `target` must stand clear of the mount and the robot base (scene::check_box_placement):
+//! ValueError "box_size" naming the box, the target and what it meets; its floor must be above the
+//! ground: ValueError "ground_z".
+void check_box_placement(const Eigen::Vector3d& target, const SceneSpec& spec);
 
 //! The MJCF text of the scene for `robot`'s chain with the box at `target`. Bodies: arm_link1..N
 //! (hinges arm_joint1..N), the last one carries the hand, fingers finger_left/finger_right (slides
 //! finger_joint_left/right, 0 = touching, positive = open), site "tcp" at the chain's tip; body
 //! "object" with a free joint (its frame the TCP's while held; a bottle's geom runs from its
 //! origin, the top, along the bottle axis); world geoms box_floor, box_wall_xp/xn/yp/yn (a ball's
-//! scene only), ground.
+//! scene only), mount (when the ground is below the base), ground. The arm's capsules are named
+//! after their shapes (scene::ArmShape::name); those named in scene::ArmShapes as the hand's or the
+//! fingers' only touch the scenery (the gripper's own geoms hold and free the object).
 std::string scene_mjcf(const RobotModel& robot, const SceneSpec& spec, const Eigen::Vector3d& target);
 
 }  // namespace throwkit::sim

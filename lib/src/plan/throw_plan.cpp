@@ -1,0 +1,184 @@
+// throw-plan's core: candidates to an executable throw (the order of checks is cheapest first).
+#include "throwkit/plan/throw_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "throwkit/core/error.hpp"
+#include "throwkit/core/format.hpp"
+#include "throwkit/core/value_error.hpp"
+#include "throwkit/trajectory/hand_roll.hpp"
+
+namespace throwkit::plan {
+
+namespace {
+
+// A reason goes into a CSV cell: no commas or quotes.
+std::string cell_text(std::string s) {
+  for (char& ch : s)
+    if (ch == ',' || ch == '"' || ch == '\n') ch = ch == ',' ? ';' : ' ';
+  return s;
+}
+
+std::string g3(double v) { return format_printf("%.3g", v); }
+
+// The trajectory planner says no in words; the words name the limit.
+Refusal classify(const std::string& why) {
+  return why.find("Cartesian") != std::string::npos || why.find("tip's") != std::string::npos ? Refusal::cartesian
+                                                                                                : Refusal::joint_limits;
+}
+
+scene::MotionFn motion_of(const trajectory::ThrowTrajectory& tr) {
+  auto cursor = std::make_shared<std::vector<std::size_t>>(static_cast<size_t>(tr.dof()), 0);
+  auto ddq = std::make_shared<std::vector<double>>(static_cast<size_t>(tr.dof()));
+  return [&tr, cursor, ddq](double t, double* q, double* dq) {
+    // the cursor is only a speed-up for increasing t: restart it for an earlier instant
+    tr.state(t, cursor->data(), q, dq, ddq->data());
+  };
+}
+
+}  // namespace
+
+const char* plan_status_name(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::ok: return "ok";
+    case PlanStatus::unreachable: return "unreachable";
+    case PlanStatus::infeasible: return "infeasible";
+    case PlanStatus::invalid: return "invalid";
+  }
+  return "?";
+}
+
+const char* refusal_name(Refusal r) {
+  switch (r) {
+    case Refusal::joint_limits: return "joint_limits";
+    case Refusal::cartesian: return "cartesian";
+    case Refusal::palm: return "palm";
+    case Refusal::scene: return "scene";
+    case Refusal::self: return "self";
+    case Refusal::ball: return "ball";
+    case Refusal::count_: break;
+  }
+  return "?";
+}
+
+const char* select_name(Select s) { return s == Select::duration ? "duration" : "first"; }
+
+Eigen::VectorXd default_start(const RobotModel& robot) {
+  const int n = robot.dof();
+  Eigen::VectorXd q(n);
+  if (n == 7) {
+    q << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+    const JointLimits& l = robot.limits();
+    if ((q.array() >= l.q_min.array()).all() && (q.array() <= l.q_max.array()).all()) return q;
+  }
+  return 0.5 * (robot.limits().q_min + robot.limits().q_max);
+}
+
+ThrowPlanner::ThrowPlanner(query::ThrowQuery& query, const trajectory::Planner& planner, const RevoluteChain& chain,
+                           const scene::ClearanceChecker& checker, const scene::Scene& scene, double ground_z,
+                           Eigen::VectorXd start, ThrowPlanOptions options)
+    : query_(query),
+      planner_(planner),
+      chain_(chain),
+      checker_(checker),
+      scene_(scene),
+      ground_z_(ground_z),
+      start_(std::move(start)),
+      opt_(options) {}
+
+TargetPlan ThrowPlanner::plan(const Eigen::Vector3d& target) {
+  TargetPlan out;
+  out.target = target;
+  if (!target.allFinite() || target.cwiseAbs().maxCoeff() > 1000) {
+    out.status = PlanStatus::invalid;
+    out.reason = "target is not a finite position within 1 km";
+    return out;
+  }
+  try {
+    scene::check_box_placement(target, scene_, ground_z_);
+  } catch (const ValueError& e) {
+    out.status = PlanStatus::invalid;
+    out.reason = cell_text(e.what());
+    return out;
+  }
+  const query::TargetResult r = query_.plan(target);
+  if (r.status != query::Status::ok) {
+    out.status = r.status == query::Status::invalid ? PlanStatus::invalid : PlanStatus::unreachable;
+    out.reason = cell_text(r.reason.empty() ? "no verified throw reaches the box" : r.reason);
+    return out;
+  }
+  out.n_throws = static_cast<int>(r.throws.size());
+  const std::vector<scene::Aabb> world = scene::world_for(scene_, target, ground_z_);
+  std::array<std::string, kRefusals> example;
+  const auto refuse = [&](Refusal why, const std::string& text) {
+    ++out.refused[static_cast<size_t>(why)];
+    if (example[static_cast<size_t>(why)].empty()) example[static_cast<size_t>(why)] = text;
+  };
+  for (size_t k = 0; k < r.throws.size() && out.n_tried < opt_.max_candidates; ++k) {
+    const query::QueryThrow& thr = r.throws[k];
+    ++out.n_tried;
+    PlannedThrow p;
+    p.release = thr;
+    p.rank = static_cast<int>(k);
+    trajectory::RolledPlan rolled;
+    try {
+      rolled = trajectory::plan_rolled(planner_, chain_, start_, thr.q, thr.dq, opt_.gravity);
+    } catch (const Error& e) {
+      if (e.code() != Exit::no_solution) throw;
+      refuse(classify(e.what()), e.what());
+      continue;
+    }
+    if (rolled.drift_tip.z() < 0) {  // NaN (no drift found) compares false
+      refuse(Refusal::palm, "the freed ball drifts into the palm");
+      continue;
+    }
+    p.tr = std::move(rolled.tr);
+    p.q_r = rolled.q_r;
+    p.dq_r = thr.dq;
+    p.ddq_r = p.tr.at(p.tr.t_release).ddq;
+    const scene::ClearanceResult arm = checker_.check_arm(motion_of(p.tr), 0, p.tr.t_end, world, p.tr.t_release);
+    if (!arm.ok) {
+      refuse(arm.self ? Refusal::self : Refusal::scene,
+             arm.a + " within " + g3(checker_.clearance()) + " m of " + arm.b + " at t = " + g3(arm.t) + " s" +
+                 (arm.unproved ? " (not proved clear)" : ""));
+      continue;
+    }
+    const scene::ClearanceResult ball =
+        checker_.check_ball(motion_of(p.tr), p.tr.t_release, p.tr.t_release + thr.flight_time, thr.release,
+                            thr.velocity, opt_.gravity, opt_.ball_radius, opt_.ball_clear_within);
+    if (!ball.ok) {
+      refuse(Refusal::ball, "the ball comes within " + g3(checker_.clearance()) + " m of " + ball.a + " at t = " +
+                                g3(ball.t) + " s");
+      continue;
+    }
+    p.min_clearance = arm.min_gap;
+    p.ball_clearance = ball.min_gap;
+    out.planned.push_back(std::move(p));
+    if (opt_.select == Select::first || static_cast<int>(out.planned.size()) >= opt_.keep) break;
+  }
+  if (out.planned.empty()) {
+    out.status = PlanStatus::infeasible;
+    int worst = 0;
+    for (int i = 1; i < kRefusals; ++i)
+      if (out.refused[static_cast<size_t>(i)] > out.refused[static_cast<size_t>(worst)]) worst = i;
+    out.reason = cell_text(std::string(refusal_name(static_cast<Refusal>(worst))) + ": " +
+                           std::to_string(out.refused[static_cast<size_t>(worst)]) + " of " +
+                           std::to_string(out.n_tried) + " candidates; e.g. " + example[static_cast<size_t>(worst)]);
+    return out;
+  }
+  if (opt_.select == Select::duration) {
+    size_t best = 0;
+    for (size_t i = 1; i < out.planned.size(); ++i)
+      if (out.planned[i].tr.approach() < out.planned[best].tr.approach()) best = i;
+    PlannedThrow chosen = std::move(out.planned[best]);
+    out.planned.clear();
+    out.planned.push_back(std::move(chosen));
+  }
+  out.rank = out.planned.front().rank;
+  out.status = PlanStatus::ok;
+  return out;
+}
+
+}  // namespace throwkit::plan

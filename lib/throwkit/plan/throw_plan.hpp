@@ -1,0 +1,104 @@
+// throw-plan's core (docs/plan.md): from a box position to a throw the arm can execute. The
+// query's verified throws are tried best first; each becomes a trajectory from the start pose
+// through the release state and back to rest within every joint and Cartesian limit
+// (trajectory::Planner, with the hand rolled for the release), and is kept only when the arm
+// keeps its clearance from the scene and from itself along the whole motion, the freed ball does
+// not drift into the palm, and the ball's flight keeps its clearance from the braking arm. The
+// first throw that passes (or the shortest approach among the first few, Select::duration) is
+// the plan.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "throwkit/query/throw_query.hpp"
+#include "throwkit/robot/revolute_chain.hpp"
+#include "throwkit/scene/motion_clearance.hpp"
+#include "throwkit/scene/scene.hpp"
+#include "throwkit/trajectory/throw_trajectory.hpp"
+
+namespace throwkit::plan {
+
+//! ok: a throw the arm executes; unreachable: no verified throw reaches the box; infeasible:
+//! throws reach it but none passed the checks; invalid: the target itself is unusable.
+enum class PlanStatus { ok, unreachable, infeasible, invalid };
+const char* plan_status_name(PlanStatus s);
+
+//! Why a candidate was refused.
+enum class Refusal {
+  joint_limits,  //!< no trajectory within the joint limits (position, speed, stopping)
+  cartesian,     //!< the tip's Cartesian limits cannot be met
+  palm,          //!< the freed ball drifts into the palm
+  scene,         //!< an arm shape comes within the clearance of the mount, ground, box or an obstacle
+  self,          //!< two arm shapes come within the clearance of each other
+  ball,          //!< the flying ball comes within the clearance of the braking arm
+  count_
+};
+constexpr int kRefusals = static_cast<int>(Refusal::count_);
+const char* refusal_name(Refusal r);
+
+//! How to choose among the candidates that pass.
+enum class Select { first, duration };
+const char* select_name(Select s);
+
+//! Options of the planner.
+struct ThrowPlanOptions {
+  int max_candidates = 16;   //!< trajectory attempts per target (in the query's order)
+  Select select = Select::first;
+  int keep = 4;              //!< Select::duration: the shortest approach among the first `keep` passing
+  double ball_radius = 0.03; //!< [m]
+  double gravity = 9.81;     //!< the BRT's [m/s^2]
+  double ball_clear_within = 0.2;  //!< the freed ball must clear the hand within this [s]
+};
+
+//! The planned throw of a target.
+struct PlannedThrow {
+  query::QueryThrow release;       //!< the query's throw (q as the query gave it)
+  int rank = 0;                    //!< its 0-based rank in the query's order
+  Eigen::VectorXd q_r, dq_r, ddq_r;  //!< the release state planned to (last joint rolled) [rad, /s, /s^2]
+  trajectory::ThrowTrajectory tr;
+  double min_clearance = 0;        //!< smallest gap of the arm to the scene or itself [m]
+  double ball_clearance = 0;       //!< smallest gap of the flying ball to the arm once clear [m]
+};
+
+//! The answer for one target.
+struct TargetPlan {
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  PlanStatus status = PlanStatus::unreachable;
+  std::string reason;       //!< why not ok (no commas or quotes)
+  int n_tried = 0;          //!< trajectory attempts
+  int rank = -1;            //!< the chosen candidate's 0-based rank in the query's order
+  int n_throws = 0;         //!< verified throws the query returned
+  std::array<int, kRefusals> refused{};
+  std::vector<PlannedThrow> planned;  //!< the plan (one entry when ok)
+};
+
+//! One planner per worker thread (it owns a query session). `query`, `planner`, `chain`,
+//! `checker` and `scene` must outlive it.
+class ThrowPlanner {
+ public:
+  ThrowPlanner(query::ThrowQuery& query, const trajectory::Planner& planner, const RevoluteChain& chain,
+               const scene::ClearanceChecker& checker, const scene::Scene& scene, double ground_z,
+               Eigen::VectorXd start, ThrowPlanOptions options);
+  TargetPlan plan(const Eigen::Vector3d& target);
+
+ private:
+  query::ThrowQuery& query_;
+  const trajectory::Planner& planner_;
+  const RevoluteChain& chain_;
+  const scene::ClearanceChecker& checker_;
+  const scene::Scene& scene_;
+  double ground_z_;
+  Eigen::VectorXd start_;
+  ThrowPlanOptions opt_;
+};
+
+//! The start pose when none is given: the Panda's and FR3's ready pose for 7 joints
+//! (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4), else the middle of every joint's range.
+Eigen::VectorXd default_start(const RobotModel& robot);
+
+}  // namespace throwkit::plan
