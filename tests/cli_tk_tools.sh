@@ -221,7 +221,7 @@ dump_error 2 "--format: 'xml' is not one of csv, jsonl, npy" "$tmp/s.tkb" table 
 dump_error 2 "--long and --wide exclude each other" "$tmp/s.tkb" table --long --wide
 
 # ---- tk-dump key columns of a hedgehog's gridded arrays ---------------------------------------
-HB=(--dq 0.6 --d 0.2:0.2:0.8 --z 0.2:0.3:0.8 --phi -60:60:60deg --gamma 20:25:70deg -q)
+HB=(--keep 1 --dq 0.6 --d 0.2:0.2:0.8 --z 0.2:0.3:0.8 --phi -60:60:60deg --gamma 20:25:70deg -q)
 "$bin/hedgehog-build" "${HB[@]}" -o "$tmp/hh.tkb" || fail "hedgehog-build sample"
 "$bin/hedgehog-build" "${HB[@]}" --keep 2 -o "$tmp/hh2.tkb" || fail "hedgehog-build --keep 2 sample"
 for a in d z phi gamma; do "$dump" "$tmp/hh.tkb" "$a" >"$tmp/$a.axis" || fail "tk-dump axis $a"; done

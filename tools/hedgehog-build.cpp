@@ -55,14 +55,20 @@ void usage(FILE* out, const cli::OutputOptions& std_opts) {
       "                          linear: only its 3 x n linear-velocity rows [full]\n"
       "      --bin %s\n"
       "                          nearest: each tip in its closest (d, z) cell; tolerance: cells\n"
-      "                          with |z - Z| < tol and |d - D| < tol (the report's) [nearest]\n"
+      "                          with |z - Z| < tol and |d - D| < tol (the report's) [tolerance]\n"
       "      --tol M             tolerance of --bin tolerance [m] [0.01]\n"
       "Speed:\n"
       "      --lp %s      pinv: dq = s J+ u (the report's LP); full: any dq with\n"
       "                          Jv dq = s u inside the joint-speed box [full]\n"
       "      --no-cartesian-limit\n"
       "                          do not cap vmax at the profile's Cartesian speed [capped]\n"
-      "      --keep K            best configurations kept per cell [1]\n"
+      "      --keep K            best configurations kept per cell: more alternatives for the\n"
+      "                          query and throw-plan [4]\n"
+      "      --speed-limits M    stoppable: a meshed joint's speed is at most\n"
+      "                          sqrt(2 ddq_max d), d the distance to its nearer position\n"
+      "                          limit (the arm reaches and brakes from every stored speed;\n"
+      "                          the profile's joint_acceleration_max); constant: dq_max,\n"
+      "                          the report's model [stoppable]\n"
       "Run:\n",
       kKinds.names().c_str(), kSvJacobians.names().c_str(), kBinnings.names().c_str(), kLps.names().c_str());
   cli::ThreadsOption::help(out);
@@ -89,7 +95,7 @@ GridAxis axis_of(const cli::Range& r) { return GridAxis{r.start, r.step, r.count
 
 enum Opt {
   kKind = 1000, kD, kZ, kPhi, kGamma, kDq, kMargin, kMeshJoints, kSvMin, kSvJacobian,
-  kBin, kTol, kLp, kNoCart, kKeep, kShard, kMerge, kMaxMem
+  kBin, kTol, kLp, kNoCart, kKeep, kShard, kMerge, kMaxMem, kSpeedLimits
 };
 
 int body(int argc, char** argv) {
@@ -107,10 +113,16 @@ int body(int argc, char** argv) {
        {"bin", required_argument, kBin},         {"tol", required_argument, kTol},
        {"lp", required_argument, kLp},           {"no-cartesian-limit", no_argument, kNoCart},
        {"keep", required_argument, kKeep},       {"shard", required_argument, kShard},
-       {"merge", no_argument, kMerge},           {"max-memory", required_argument, kMaxMem}},
+       {"merge", no_argument, kMerge},           {"max-memory", required_argument, kMaxMem},
+       {"speed-limits", required_argument, kSpeedLimits}},
       {&robot_opts, &threads, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); });
 
   HedgehogOptions opt;
+  // the tool's defaults (docs/hedgehog.md): speeds the arm can reach and brake from, the report's
+  // tolerance binning, and four configurations per cell (more throws for throw-plan to try)
+  opt.stoppable = true;
+  opt.bin = Binning::tolerance;
+  opt.keep = 4;
   opt.grid.d = axis_of(cli::parse_range("--d", "0:0.05:1.2"));
   opt.grid.z = axis_of(cli::parse_range("--z", "0:0.05:1.2"));
   opt.grid.phi = axis_of(cli::parse_range("--phi", "-90:15:90deg", true));
@@ -141,6 +153,11 @@ int body(int argc, char** argv) {
       case kTol: opt.tol = cli::parse_double("--tol", arg); break;
       case kLp: opt.lp = kLps.parse("--lp", arg); break;
       case kNoCart: opt.cartesian_limit = false; break;
+      case kSpeedLimits:
+        if (arg != "stoppable" && arg != "constant")
+          throw usage_error("--speed-limits: '" + arg + "' is not one of stoppable, constant");
+        opt.stoppable = arg == "stoppable";
+        break;
       case kKeep: opt.keep = static_cast<int>(cli::parse_int("--keep", arg, 1, 1000)); break;
       case kShard: {
         const auto slash = arg.find('/');
@@ -168,7 +185,7 @@ int body(int argc, char** argv) {
     const std::pair<int, const char*> built[] = {{kKind, "--kind"}, {kD, "--d"}, {kZ, "--z"}, {kPhi, "--phi"},
                                                  {kGamma, "--gamma"}, {kDq, "--dq"}, {kMargin, "--joint-margin"},
                                                  {kMeshJoints, "--mesh-joints"}, {kSvMin, "--sv-min"},
-                                                 {kShard, "--shard"}};
+                                                 {kShard, "--shard"}, {kSpeedLimits, "--speed-limits"}};
     for (const auto& [code, flag] : built)
       if (given.count(code)) throw usage_error(std::string(flag) + ": has no effect with --merge (the shards carry it)");
   }
@@ -195,7 +212,7 @@ int body(int argc, char** argv) {
   const RobotModel& robot = loaded.robot;
   cli::check_outputs({{"-o", out}}, {{"--robot", robot.urdf_path()}, {"--limits", loaded.limits_path}});
 
-  const HedgehogSetup setup = prepare_hedgehog(robot, loaded.profile.cart_speed_max, opt);
+  const HedgehogSetup setup = prepare_hedgehog(robot, loaded.profile, opt);
   if (setup.memory_estimate > max_memory)
     throw usage_error("the build needs about " + cli::human_bytes(static_cast<double>(setup.memory_estimate)) + " of memory, more than --max-memory " +
                       cli::human_bytes(static_cast<double>(max_memory)) + " (raise --max-memory, use --shard or a coarser --dq)");

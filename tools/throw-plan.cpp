@@ -328,7 +328,7 @@ int body(int argc, char** argv) {
 
   const q::ThrowLimits lim = q::query_limits(hh.meta, rs, speeds);
   q::QueryOptions qopt;
-  qopt.all = true;
+  qopt.all = true;  // every cell matched: the best 64 candidates by raw margin, then ranked (docs/plan.md)
   qopt.max_candidates = std::max<int64_t>(64, 4 * static_cast<int64_t>(opt.max_candidates));
   const int threads = std::min<int>(throwkit::thread_count(threads_opt.threads), static_cast<int>(inputs.size()));
   std::vector<q::ThrowQuery> queries;

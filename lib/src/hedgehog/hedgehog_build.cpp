@@ -58,6 +58,8 @@ struct Candidate {
   int64_t mesh = 0;
   double Jr[3 * kMaxDof];  // column-major 3 x n
   double W[3 * kMaxDof];   // row-major n x 3: J+ of Jr
+  double m[kMaxDof];       // joint speed bounds at this configuration: |dq_i| <= m_i
+  double invm[kMaxDof];    // 1 / m_i (inf where m_i = 0)
 };
 
 //! One worker's scratch and the logic for one position cell.
@@ -70,10 +72,9 @@ class CellWorker {
     cand_.resize(kBlock);
     ub_.resize(kBlock);
     sp_.resize(kBlock);
-    for (int i = 0; i < n_; ++i) {
-      m_[i] = setup.dq_limit(i);
-      invm_[i] = 1.0 / m_[i];
-    }
+    std::vector<bool> meshed(static_cast<size_t>(n_), false);
+    for (int j : setup.selection.meshed) meshed[static_cast<size_t>(j)] = true;
+    for (int i = 0; i < n_; ++i) stop_[i] = opt.stoppable && meshed[static_cast<size_t>(i)];
   }
 
   HedgehogCounts counts;
@@ -127,6 +128,16 @@ class CellWorker {
     const Eigen::Matrix3d Ginv = (Jr * Jr.transpose()).inverse();
     Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>> W(c.W, n_, 3);
     W = Jr.transpose() * Ginv;
+    for (int i = 0; i < n_; ++i) {
+      double m = setup_.dq_limit(i);
+      if (stop_[i]) {
+        // the room to brake before the nearer limit (and to reach the speed from rest before it)
+        const double room = std::max(std::min(q[i] - setup_.q_min(i), setup_.q_max(i) - q[i]), 0.0);
+        m = std::min(m, std::sqrt(2 * setup_.ddq_limit(i) * room));
+      }
+      c.m[i] = m;
+      c.invm[i] = m > 0 ? 1.0 / m : std::numeric_limits<double>::infinity();
+    }
     c.mesh = mesh;
     return true;
   }
@@ -137,8 +148,9 @@ class CellWorker {
     for (int i = 0; i < n_; ++i) {
       const double* J = c.Jr + 3 * i;
       const double* W = c.W + 3 * i;
-      sum += m_[i] * std::abs(J[0] * f.u[0] + J[1] * f.u[1] + J[2] * f.u[2]);
-      worst = std::max(worst, std::abs(W[0] * f.u[0] + W[1] * f.u[1] + W[2] * f.u[2]) * invm_[i]);
+      sum += c.m[i] * std::abs(J[0] * f.u[0] + J[1] * f.u[1] + J[2] * f.u[2]);
+      const double w = std::abs(W[0] * f.u[0] + W[1] * f.u[1] + W[2] * f.u[2]);
+      if (w > 0) worst = std::max(worst, w * c.invm[i]);
     }
     *ub = sum;
     *sp = worst > 0 ? 1.0 / worst : std::numeric_limits<double>::infinity();
@@ -211,7 +223,7 @@ class CellWorker {
         double cc[kMaxDof], ax[kMaxDof], ay[kMaxDof];
         project(c, f, cc, ax, ay);
         ++counts.solves;
-        const SpeedDual sd = full_speed_dual(cc, ax, ay, m_, n_, full ? bv[K_ - 1] : -1);
+        const SpeedDual sd = full_speed_dual(cc, ax, ay, c.m, n_, full ? bv[K_ - 1] : -1);
         if (sd.stopped) continue;  // an upper bound is already below the K-th best
         double s = sd.s;
         if (s < 0) s = general_lp(c, f, nullptr);
@@ -225,7 +237,7 @@ class CellWorker {
   double general_lp(const Candidate& c, const DirFrame& f, double* dq) {
     Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>> Jr(c.Jr, 3, n_);
     const Eigen::Vector3d u(f.u[0], f.u[1], f.u[2]);
-    Eigen::Map<const Eigen::VectorXd> m(m_, n_);
+    Eigen::Map<const Eigen::VectorXd> m(c.m, n_);
     Eigen::VectorXd out(n_);
     lp_.reset();
     const double s = lp_.solve(Jr, u, -m, m, std::numeric_limits<double>::infinity(), &out);
@@ -248,8 +260,8 @@ class CellWorker {
     } else {
       double cc[kMaxDof], ax[kMaxDof], ay[kMaxDof];
       project(c, f, cc, ax, ay);
-      const SpeedDual sd = full_speed_dual(cc, ax, ay, m_, n_);
-      if (sd.s >= 0 && full_speed_primal(sd, cc, ax, ay, m_, n_, dq)) {
+      const SpeedDual sd = full_speed_dual(cc, ax, ay, c.m, n_);
+      if (sd.s >= 0 && full_speed_primal(sd, cc, ax, ay, c.m, n_, dq)) {
         s = 0;
         for (int i = 0; i < n_; ++i) s += cc[i] * dq[i];
       } else {
@@ -287,7 +299,7 @@ class CellWorker {
   const HedgehogOptions& opt_;
   const std::vector<DirFrame>& dirs_;
   const int n_, K_;
-  double m_[kMaxDof], invm_[kMaxDof];
+  bool stop_[kMaxDof];  // joint i's bound is the stoppable one
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jv_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> J_;
   std::vector<Candidate> cand_;
@@ -301,7 +313,16 @@ class CellWorker {
 
 }  // namespace
 
+HedgehogSetup prepare_hedgehog(const RobotModel& robot, const LimitsProfile& profile, const HedgehogOptions& opt) {
+  return prepare_hedgehog(robot, profile.cart_speed_max, opt, profile.ddq_max);
+}
+
 HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, const HedgehogOptions& opt) {
+  return prepare_hedgehog(robot, cart_speed_max, opt, Eigen::VectorXd());
+}
+
+HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, const HedgehogOptions& opt,
+                               const Eigen::VectorXd& ddq_max) {
   const HedgehogGrid& g = opt.grid;
   for (const GridAxis* a : {&g.z, &g.phi, &g.gamma})
     if (a->count < 1) throw ValueError("hedgehog_grid", "empty hedgehog grid");
@@ -315,12 +336,17 @@ HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, c
 
   if (g.position_cells() >= (int64_t(1) << 32)) throw ValueError("hedgehog_grid", "the hedgehog grid has too many (d, z) cells");
   HedgehogSetup s;
+  s.ddq_limit = ddq_max;
   s.chain = RevoluteChain::from_kdl(robot.chain());
   s.joint_names = robot.joint_names();
   const JointLimits& lim = robot.limits();
   if (s.chain.dof() != robot.dof()) throw internal_error("chain conversion lost joints");
   if (s.chain.dof() > kMaxDof) throw input_error(robot.urdf_path() + ": more than 32 joints");
   s.dq_limit = lim.dq_max;
+  s.q_min = lim.q_min;
+  s.q_max = lim.q_max;
+  if (opt.stoppable && s.ddq_limit.size() != s.chain.dof())
+    throw input_error("stoppable release speeds need the limits profile's joint_acceleration_max (one per joint)");
   for (int i = 0; i < s.chain.dof(); ++i)
     if (!(lim.dq_max(i) > 0)) throw input_error(robot.urdf_path() + ": joint '" + s.joint_names[i] + "' has no velocity range");
   s.cap = opt.cartesian_limit ? cart_speed_max : std::numeric_limits<double>::infinity();

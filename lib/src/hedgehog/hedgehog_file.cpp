@@ -114,6 +114,7 @@ Metadata hedgehog_metadata(const HedgehogOptions& opt, const HedgehogSetup& setu
   add("lp", lp_name(opt.lp));
   add("cartesian_limit", tkb::format_bool(opt.cartesian_limit));
   add("cap", format_double(setup.cap));
+  add("speed_limits", opt.stoppable ? "stoppable" : "constant");
   add("joints", join(setup.joint_names, ","));
   std::vector<std::string> meshed, hold;
   for (int i : setup.mesh.joints) meshed.push_back(setup.joint_names[i]);

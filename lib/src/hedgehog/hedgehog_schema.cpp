@@ -35,6 +35,9 @@ tkb::Schema make() {
        {lp_name(HedgehogLp::pinv), lp_name(HedgehogLp::full)}},
       {"cartesian_limit", MetaType::boolean, "", "whether `vmax` is capped by the limits profile's Cartesian speed"},
       {"cap", MetaType::real, "m/s", "the speed cap applied to every `vmax` (`inf` when `cartesian_limit` is false)"},
+      {"speed_limits", MetaType::choice, "", "`stoppable`: each meshed joint's speed bound is min(dq_max, sqrt(2 ddq_max d)), "
+       "d the distance to its nearer position limit (the arm reaches and brakes from every stored speed); `constant`: "
+       "dq_max (the report's model; files without the key)", tkb::Presence::optional, {"stoppable", "constant"}},
       {"joints", MetaType::text, "", "chain joint names, comma-separated (the `n` columns)"},
       {"mesh_joints", MetaType::text, "", "meshed joints, comma-separated"},
       {"mesh", MetaType::text, "rad", "per meshed joint `name=START:STEP:COUNT`"},

@@ -118,6 +118,12 @@ TargetPlan ThrowPlanner::plan(const Eigen::Vector3d& target) {
   };
   for (size_t k = 0; k < r.throws.size() && out.n_tried < opt_.max_candidates; ++k) {
     const query::QueryThrow& thr = r.throws[k];
+    // a release velocity into the palm (against the fingers' direction, the tip's z axis): the
+    // braking hand runs into the freed ball; refused before any trajectory is planned
+    if (chain_.pose(thr.q.data()).R.col(2).dot(thr.velocity) < 0) {
+      refuse(Refusal::palm, "the release velocity points into the palm");
+      continue;
+    }
     ++out.n_tried;
     PlannedThrow p;
     p.release = thr;

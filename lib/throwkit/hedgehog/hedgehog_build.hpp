@@ -42,6 +42,11 @@ struct HedgehogOptions {
   SvJacobian sv_jacobian = SvJacobian::full;  //!< the Jacobian sv_min is tested on
   HedgehogLp lp = HedgehogLp::full;
   bool cartesian_limit = true;     //!< cap vmax at the limits profile's Cartesian speed
+  //! Release speeds the arm can reach from rest and brake from: each meshed joint's speed bound is
+  //! min(dq_max_i, sqrt(2 ddq_max_i d_i)), d_i the distance to its nearer position limit (held
+  //! joints, set online, keep dq_max_i). Needs the profile's accelerations (prepare_hedgehog);
+  //! false: constant bounds dq_max_i, the report's model.
+  bool stoppable = false;
   int keep = 1;                    //!< best configurations kept per cell (K)
   int threads = 0;                 //!< worker threads; 0 = all cores
   int shard = 1, shards = 1;       //!< build shard K of N (1-based), see mesh_shard.hpp
@@ -65,6 +70,8 @@ struct HedgehogSetup {
   JointMesh mesh;
   std::vector<std::string> joint_names;
   Eigen::VectorXd dq_limit;             //!< joint speed limits m [rad/s]: |dq_i| <= m_i
+  Eigen::VectorXd ddq_limit;            //!< with HedgehogOptions::stoppable: joint accelerations [rad/s^2]
+  Eigen::VectorXd q_min, q_max;         //!< joint position limits [rad]
   double cap = std::numeric_limits<double>::infinity();  //!< vmax cap [m/s]
   Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();  //!< d and azimuth are measured from here
   std::vector<std::pair<int64_t, int64_t>> shard_runs;  //!< this shard's mesh index runs [begin, end)
@@ -77,6 +84,12 @@ struct HedgehogSetup {
 //! option's member), input_error for a robot that cannot be used (no vertical first joint for
 //! the fixed kind, ...).
 HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, const HedgehogOptions& opt);
+//! The same with the profile's joint accelerations, which HedgehogOptions::stoppable needs (one
+//! per joint; else input_error naming joint_acceleration_max).
+HedgehogSetup prepare_hedgehog(const RobotModel& robot, const LimitsProfile& profile, const HedgehogOptions& opt);
+//! The same with the accelerations given (empty: none).
+HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, const HedgehogOptions& opt,
+                               const Eigen::VectorXd& ddq_max);
 
 //! A hedgehog in memory: slots are (position cell, direction, k) in C order, k fastest.
 struct Hedgehog {
