@@ -114,6 +114,7 @@ throwkit_test(test_tip_motion test_tip_motion.cpp)
 add_executable(make_throwset make_throwset.cpp)
 target_link_libraries(make_throwset PRIVATE throwkit throwkit_warnings)
 throwkit_cli_test(cli_throw_traj cli_throw_traj.sh)
+throwkit_cli_test(cli_throw_plan cli_throw_plan.sh)
 # throw-sim: MuJoCo set-up checks and throws in the physics engine.
 throwkit_test(test_scene test_scene.cpp)
 throwkit_test(test_sim test_sim.cpp)

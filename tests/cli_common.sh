@@ -11,7 +11,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-tools=(brt-gen hedgehog-build hedgehog-query flip-solve bottle-sim tk-info tk-dump throw-traj throw-sim)
+tools=(brt-gen hedgehog-build hedgehog-query flip-solve bottle-sim tk-info tk-dump throw-traj throw-sim throw-plan)
 
 # usage_error TOOL MESSAGE ARGS...: exit 2, stderr exactly "TOOL: MESSAGE", empty stdout, no file.
 usage_error() {

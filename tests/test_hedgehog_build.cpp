@@ -459,3 +459,40 @@ TEST(MeshShard, RowsPartitionTheMeshEvenly) {
   EXPECT_EQ(mesh_runs_size(mesh_shard_runs(none, 1, 3)), 1);
   EXPECT_EQ(mesh_runs_size(mesh_shard_runs(none, 2, 3)), 0);
 }
+
+// Stoppable speeds: every stored joint velocity of a meshed joint is within sqrt(2 ddq_max d),
+// d the distance to the nearer limit, and the velocity still reaches vmax along its direction; no
+// cell is faster than with constant speed bounds (the same configurations, smaller boxes).
+TEST(HedgehogBuild, StoppableSpeedsLeaveRoomToBrake) {
+  const LimitsProfile profile = LimitsProfile::load(kLimits);
+  HedgehogOptions o = small_options();
+  const Hedgehog constant = build(o);
+  o.stoppable = true;
+  const HedgehogSetup setup = prepare_hedgehog(panda(), profile.cart_speed_max, o, profile.ddq_max);
+  const Hedgehog stop = build_hedgehog(setup, o);
+  ASSERT_EQ(stop.slots(), constant.slots());
+  const std::vector<int32_t> row = stop.config_index();
+  const JointLimits& lim = panda().limits();
+  std::vector<bool> meshed(7, false);
+  for (int j : setup.selection.meshed) meshed[static_cast<size_t>(j)] = true;
+  int slower = 0, used = 0;
+  for (int64_t s = 0; s < stop.slots(); ++s) {
+    EXPECT_LE(stop.vmax[s], constant.vmax[s] * (1 + 1e-9) + 1e-12) << s;
+    if (stop.vmax[s] < constant.vmax[s] * 0.99) ++slower;
+    if (row[static_cast<size_t>(s)] < 0) continue;
+    ++used;
+    const double* q = &stop.configs[static_cast<size_t>(row[static_cast<size_t>(s)]) * 7];
+    const double* dq = &stop.dq_max[static_cast<size_t>(s) * 7];
+    for (int i = 0; i < 7; ++i) {
+      EXPECT_LE(std::abs(dq[i]), lim.dq_max(i) * (1 + 1e-9)) << s;
+      if (!meshed[static_cast<size_t>(i)]) continue;
+      const double room = std::min(q[i] - lim.q_min(i), lim.q_max(i) - q[i]);
+      EXPECT_LE(std::abs(dq[i]), std::sqrt(2 * profile.ddq_max(i) * std::max(room, 0.0)) * (1 + 1e-9) + 1e-12)
+          << "slot " << s << " joint " << i + 1;
+    }
+  }
+  EXPECT_GT(used, 100);
+  EXPECT_GT(slower, 0) << "no cell is bound by the room to brake: the test shows nothing";
+  // without the accelerations the option is refused
+  EXPECT_THROW(prepare_hedgehog(panda(), kCap, o), Error);
+}

@@ -160,7 +160,7 @@ std::vector<throwkit::Cell> row_cells(const q::TargetInput& in, const pl::Target
 int body(int argc, char** argv) {
   enum { kHh = 1000, kBrt, kTarget, kTargets, kMaxCand, kSelect, kKeep, kSpeeds, kStart, kMount, kPedestal,
          kTable, kGround, kBox, kBoxWall, kBoxFloor, kScene, kClearance, kLinkRadius, kRadius, kThrowset,
-         kSamples, kPlan, kFormat, kStoppable };
+         kSamples, kPlan, kFormat };
   cli::RobotOptions robot_opts;
   cli::ThreadsOption threads_opt;
   cli::OutputOptions std_opts("the planned trajectories as a TRAJECTORY .tkb, the scene recorded:\n"
@@ -179,8 +179,7 @@ int body(int argc, char** argv) {
        {"scene", required_argument, kScene},       {"clearance", required_argument, kClearance},
        {"link-radius", required_argument, kLinkRadius}, {"radius", required_argument, kRadius},
        {"throwset", required_argument, kThrowset}, {"samples", required_argument, kSamples},
-       {"rows", required_argument, kPlan},         {"format", required_argument, kFormat},
-       {"stoppable", no_argument, kStoppable}},
+       {"rows", required_argument, kPlan},         {"format", required_argument, kFormat}},
       {&robot_opts, &threads_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); });
 
   pl::ThrowPlanOptions opt;
@@ -190,7 +189,6 @@ int body(int argc, char** argv) {
   throwkit::RowFormat format = throwkit::RowFormat::csv;
   q::SpeedLimits speeds = q::SpeedLimits::stoppable;
   double link_radius = sc::kDefaultLinkRadius;
-  bool old_stoppable = false;
   std::vector<q::TargetInput> inputs;
   int c;
   while ((c = args.next(argc, argv)) != -1) {
@@ -238,7 +236,6 @@ int body(int argc, char** argv) {
       case kSamples: samples = cli::output_path("--samples", arg); break;
       case kPlan: rows_path = cli::output_path("--rows", arg); break;
       case kFormat: format = cli::row_formats().parse("--format", arg); break;
-      case kStoppable: old_stoppable = true; break;
     }
   }
   if (args.done()) return 0;
@@ -248,8 +245,6 @@ int body(int argc, char** argv) {
   const bool quiet = std_opts.quiet;
   if (hh_path.empty()) throw usage_error("missing --hedgehog FILE (see --help)");
   if (brt_path.empty()) throw usage_error("missing --brt FILE (see --help)");
-  if (old_stoppable && !quiet)
-    std::fprintf(stderr, "throw-plan: warning: --stoppable is the default (--speed-limits stoppable)\n");
   if (pedestal && scene.mount.kind != sc::MountKind::pedestal) throw usage_error("--pedestal-size: needs --mount pedestal");
   if (table && scene.mount.kind != sc::MountKind::table) throw usage_error("--table-size: needs --mount table");
   scene.mount.size = scene.mount.kind == sc::MountKind::table ? table.value_or(sc::kDefaultTableSize)

@@ -111,6 +111,9 @@ TargetPlan ThrowPlanner::plan(const Eigen::Vector3d& target) {
   }
   out.n_throws = static_cast<int>(r.throws.size());
   const std::vector<scene::Aabb> world = scene::world_for(scene_, target, ground_z_);
+  // what the flying ball must miss: all but the box it flies into
+  std::vector<scene::Aabb> in_flight = scene::mount_and_ground(scene_, ground_z_);
+  in_flight.insert(in_flight.end(), scene_.obstacles.begin(), scene_.obstacles.end());
   std::array<std::string, kRefusals> example;
   const auto refuse = [&](Refusal why, const std::string& text) {
     ++out.refused[static_cast<size_t>(why)];
@@ -153,10 +156,10 @@ TargetPlan ThrowPlanner::plan(const Eigen::Vector3d& target) {
     }
     const scene::ClearanceResult ball =
         checker_.check_ball(motion_of(p.tr), p.tr.t_release, p.tr.t_release + thr.flight_time, thr.release,
-                            thr.velocity, opt_.gravity, opt_.ball_radius, opt_.ball_clear_within);
+                            thr.velocity, opt_.gravity, opt_.ball_radius, opt_.ball_clear_within, in_flight);
     if (!ball.ok) {
-      refuse(Refusal::ball, "the ball comes within " + g3(checker_.clearance()) + " m of " + ball.a + " at t = " +
-                                g3(ball.t) + " s");
+      refuse(Refusal::ball, "the flying ball meets " + ball.a + " (the arm's clearance or the scene) at t = " +
+                                g3(ball.t) + " s" + (ball.unproved ? " (not proved clear)" : ""));
       continue;
     }
     p.min_clearance = arm.min_gap;

@@ -109,7 +109,7 @@ ClearanceResult ClearanceChecker::check_arm(const MotionFn& motion, double t0, d
 
 ClearanceResult ClearanceChecker::check_ball(const MotionFn& motion, double t_release, double t_land,
                                              const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, double gravity,
-                                             double r, double clear_within) const {
+                                             double r, double clear_within, const std::vector<Aabb>& world) const {
   const int n = shapes_.dof();
   std::vector<double> q(static_cast<size_t>(n)), dq(static_cast<size_t>(n));
   std::vector<Capsule> caps;
@@ -142,6 +142,15 @@ ClearanceResult ClearanceChecker::check_ball(const MotionFn& motion, double t_re
         a = shapes[i].name;
       }
       slack = std::min(slack, g - c);
+    }
+    // the world: the ball may not touch it (no clearance: the BRT's flight is exact)
+    for (const Aabb& w : world) {
+      const double g = gap(ball, w, kExactWithin);
+      if (g < node_min) {
+        node_min = g;
+        a = w.name;
+      }
+      slack = std::min(slack, g);
     }
     if (!cleared && near_min >= c) cleared = true;
     if (node_min < res.min_gap) {

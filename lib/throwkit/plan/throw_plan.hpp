@@ -35,7 +35,7 @@ enum class Refusal {
   palm,          //!< the freed ball drifts into the palm
   scene,         //!< an arm shape comes within the clearance of the mount, ground, box or an obstacle
   self,          //!< two arm shapes come within the clearance of each other
-  ball,          //!< the flying ball comes within the clearance of the braking arm
+  ball,          //!< the flying ball comes within the clearance of the braking arm, or meets the scene
   count_
 };
 constexpr int kRefusals = static_cast<int>(Refusal::count_);

@@ -46,9 +46,11 @@ class ClearanceChecker {
   //! every arm shape over [t_release, t_land]. Shapes closer than the clearance at the release (the
   //! fingers, the hand) are left out until the ball is clear of all of them, which must happen
   //! within `clear_within` seconds; from then on, and for every other shape from the release, the
-  //! gap stays at least the clearance.
+  //! gap stays at least the clearance. The ball must not touch any box of `world` (the mount,
+  //! the ground, obstacles; not the target box it flies into) on its way.
   ClearanceResult check_ball(const MotionFn& motion, double t_release, double t_land, const Eigen::Vector3d& p0,
-                             const Eigen::Vector3d& v0, double gravity, double r, double clear_within) const;
+                             const Eigen::Vector3d& v0, double gravity, double r, double clear_within,
+                             const std::vector<Aabb>& world = {}) const;
 
   double clearance() const { return clearance_; }
   const ArmShapes& shapes() const { return shapes_; }

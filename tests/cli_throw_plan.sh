@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# throw-plan CLI: the rows (columns, statuses, comma-free reasons), the TRAJECTORY it writes with
+# the scene recorded and throw-sim on it with nothing else (in the box, no arm contact), the
+# THROWSET and samples, an independent check of the samples (scripts/check_samples.py: FK from the
+# URDF in NumPy, every joint and Cartesian limit, the arm's axes against the mount and the ground),
+# identical results for any thread count, obstacles from a scene file, and the exit statuses of
+# bad values and files.
+set -u
+BIN=$1
+SHARE=$2
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fails=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+run() {
+  local want=$1
+  shift
+  "$BIN/throw-plan" "$@" >"$T/out" 2>"$T/err"
+  local got=$?
+  [ "$got" -eq "$want" ] || fail "throw-plan $* exited $got, want $want ($(head -c 300 "$T/err"))"
+}
+one_line() {  # one_line WHAT EXPECTED_START
+  [ "$(wc -l <"$T/err")" -eq 1 ] || fail "$1: stderr is not one line: $(cat "$T/err")"
+  grep -q "^throw-plan: $2" "$T/err" || fail "$1: stderr '$(cat "$T/err")', want 'throw-plan: $2...'"
+}
+col() {  # col FILE NAME ROW: column NAME of data row ROW (1-based)
+  awk -F, -v n="$2" -v r="$3" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i; next } NR == r + 1 { print $c }' "$1"
+}
+export THROWKIT_SHARE=$SHARE
+"$BIN/brt-gen" -q -o "$T/brt.tkb" || fail "brt-gen"
+"$BIN/hedgehog-build" -q -o "$T/hh.tkb" || fail "hedgehog-build"
+H=(--hedgehog "$T/hh.tkb" --brt "$T/brt.tkb")
+
+# Three boxes: one to plan, one on the pedestal (invalid), one out of reach.
+printf '1 0.4 0\n0.1 0 -0.2\n6 0 0\n0.8 -0.6 -0.5\n' >"$T/targets.txt"
+run 0 "${H[@]}" --targets "$T/targets.txt" -o "$T/plan.tkb" --throwset "$T/ts.tkb" --samples "$T/s.csv"
+cp "$T/out" "$T/rows.csv"
+want="target_x,target_y,target_z,status,reason,n_tried,rank,q1,q2,q3,q4,q5,q6,q7,dq1,dq2,dq3,dq4,dq5,dq6,dq7,ddq1,ddq2,ddq3,ddq4,ddq5,ddq6,ddq7,t_release,approach,braking,clearance,ball_clearance"
+[ "$(head -1 "$T/rows.csv")" = "$want" ] || fail "header: $(head -1 "$T/rows.csv")"
+[ "$(col "$T/rows.csv" status 1)" = ok ] || fail "box 1: $(sed -n 2p "$T/rows.csv")"
+[ "$(col "$T/rows.csv" status 2)" = invalid ] || fail "box on the pedestal: $(sed -n 3p "$T/rows.csv")"
+grep -q 'intersects the pedestal' "$T/rows.csv" || fail "box on the pedestal: no reason"
+[ "$(col "$T/rows.csv" status 3)" = unreachable ] || fail "box out of reach: $(sed -n 4p "$T/rows.csv")"
+[ "$(awk -F, 'NR > 1 { print NF }' "$T/rows.csv" | sort -u)" = 33 ] || fail "rows split into other than 33 fields (a comma in a reason?)"
+awk -v t="$(col "$T/rows.csv" t_release 1)" 'BEGIN { r = t * 1000; exit !(r - int(r + 0.5) < 1e-9 && int(r + 0.5) - r < 1e-9) }' ||
+  fail "release $(col "$T/rows.csv" t_release 1) s is not on a 1 kHz tick"
+c1=$(col "$T/rows.csv" clearance 1)
+awk -v c="$c1" 'BEGIN { exit !(c >= 0.02) }' || fail "reported clearance $c1 m below 0.02 m"
+grep -q 'targets planned' "$T/err" || fail "no summary: $(cat "$T/err")"
+"$BIN/tk-info" --get tool "$T/plan.tkb" | grep -qx throw-plan || fail "plan.tkb: tool"
+"$BIN/tk-info" --get mount "$T/plan.tkb" | grep -qx pedestal || fail "plan.tkb: no mount recorded"
+"$BIN/tk-info" --get ground_z "$T/plan.tkb" >/dev/null || fail "plan.tkb: no ground recorded"
+"$BIN/tk-info" --get tool "$T/ts.tkb" | grep -qx throw-plan || fail "ts.tkb: tool"
+
+# throw-sim needs nothing else: the recorded scene, in the box, the arm touching nothing.
+"$BIN/throw-sim" -i "$T/plan.tkb" -o "$T/sim.csv" 2>"$T/sim.err" || fail "throw-sim on the plan: $(cat "$T/sim.err")"
+grep -q 'the scene recorded in' "$T/sim.err" || fail "throw-sim did not use the recorded scene: $(cat "$T/sim.err")"
+for r in 1 2; do
+  [ "$(col "$T/sim.csv" in_box $r)" = 1 ] || fail "sim row $r not in the box"
+  [ "$(col "$T/sim.csv" arm_contact $r)" = 0 ] || fail "sim row $r: arm contact $(col "$T/sim.csv" arm_contact_geom1 $r)"
+done
+
+# The samples, checked by an independent path.
+if /usr/bin/python3 -c 'import numpy' 2>/dev/null; then
+  g=$("$BIN/tk-info" --get ground_z "$T/plan.tkb")
+  /usr/bin/python3 "$SHARE/../scripts/check_samples.py" "$T/s.csv" "$SHARE/robots/panda.urdf" "$SHARE/robots/panda.limits" \
+    panda_link0 panda_grasptarget "$g" 0.5 0.5 >"$T/check" || fail "independent check: $(cat "$T/check")"
+  grep -q '^check_samples: 2 passed, 0 failed$' "$T/check" || fail "independent check: $(cat "$T/check")"
+else
+  echo "cli_throw_plan: NumPy missing, the independent sample check skipped"
+fi
+
+# Identical rows for any thread count; JSON Lines with the same fields.
+run 0 "${H[@]}" --targets "$T/targets.txt" --threads 1 -q
+cmp -s "$T/out" "$T/rows.csv" || fail "--threads 1 gives other rows"
+run 0 "${H[@]}" --targets "$T/targets.txt" --format jsonl -q
+[ "$(wc -l <"$T/out")" -eq 4 ] || fail "jsonl: $(wc -l <"$T/out") lines"
+grep -q '"status":"ok"' "$T/out" || fail "jsonl: no ok row"
+
+# An obstacle where the first plan's arm passes: another plan, or none, never the same one.
+printf '# a slab over the box\n1 0.4 0.3 0.6 0.6 0.05 lid\n' >"$T/scene.txt"
+run 0 "${H[@]}" --target 1,0.4,0 --target 0.8,-0.6,-0.5 --scene "$T/scene.txt" -q
+[ "$(col "$T/out" status 1)" != ok ] || [ "$(col "$T/out" q1 1)" != "$(col "$T/rows.csv" q1 1)" ] ||
+  fail "a lid over the box changed nothing"
+
+# Nothing planned: exit 1, the rows still written, no TRAJECTORY.
+run 1 "${H[@]}" --target 6,0,0 -o "$T/none.tkb"
+[ ! -e "$T/none.tkb" ] || fail "exit 1 left a TRAJECTORY"
+grep -q ',unreachable,' "$T/out" || fail "exit 1: no unreachable row"
+
+# Bad values (exit 2) and files (exit 3).
+run 2 "${H[@]}" --target 1,nan,0
+one_line "NaN target" "--target"
+run 2 "${H[@]}" --target 1e9,0,0
+one_line "absurd target" "--target: a coordinate beyond 1 km"
+run 2 "${H[@]}" --target 1,0.4,0 --clearance -1
+one_line "clearance" "--clearance"
+run 2 "${H[@]}" --target 1,0.4,0 --select fastest
+one_line "select" "--select"
+run 2 "${H[@]}" --target 1,0.4,0 --table-size 1,1
+one_line "table size without a table" "--table-size: needs --mount table"
+printf '1 0 0 0.1 0.1\n' >"$T/bad_scene.txt"
+run 3 "${H[@]}" --target 1,0.4,0 --scene "$T/bad_scene.txt"
+one_line "scene file" ".*bad_scene.txt: line 1"
+printf '0 0 0.2 1 1 1 swallow\n' >"$T/big_scene.txt"
+run 2 "${H[@]}" --target 1,0.4,0 --scene "$T/big_scene.txt"
+one_line "an obstacle on the base" "--scene: obstacle 'swallow' swallows the robot base"
+run 3 "${H[@]}" --target 1,0.4,0 --robot fr3
+one_line "another robot" ".*SHA-256"
+run 3 --hedgehog "$T/brt.tkb" --brt "$T/brt.tkb" --target 1,0.4,0
+one_line "a BRT as hedgehog" ""
+run 2 "${H[@]}" --target 1,0.4,0 --start 0,0,0,0,0,0,0
+one_line "start outside the limits" ""
+
+[ $fails -eq 0 ] || { echo "$fails failure(s)"; exit 1; }
+echo "cli_throw_plan: OK"
