@@ -94,7 +94,9 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "      --clearance M        distance the arm keeps from the scene and itself [m] [%g]\n"
       "      --link-radius R      capsule radius along the links of a URDF without collision\n"
       "                           shapes [m] [%g]\n"
-      "      --radius R           ball radius [m] [%g]\n",
+      "      --radius R           ball radius [m] [%g]\n"
+      "      --no-scene           no clearance checks (scene, self, the flying ball): to measure\n"
+      "                           what they cost; the throws may hit the pedestal\n",
       kDefaults.max_candidates, kDefaults.keep, sc::kDefaultClearance, sc::kDefaultLinkRadius,
       kDefaults.ball_radius);
   std::fputs("\nRobot:\n", out);
@@ -160,7 +162,7 @@ std::vector<throwkit::Cell> row_cells(const q::TargetInput& in, const pl::Target
 int body(int argc, char** argv) {
   enum { kHh = 1000, kBrt, kTarget, kTargets, kMaxCand, kSelect, kKeep, kSpeeds, kStart, kMount, kPedestal,
          kTable, kGround, kBox, kBoxWall, kBoxFloor, kScene, kClearance, kLinkRadius, kRadius, kThrowset,
-         kSamples, kPlan, kFormat };
+         kSamples, kPlan, kFormat, kNoScene };
   cli::RobotOptions robot_opts;
   cli::ThreadsOption threads_opt;
   cli::OutputOptions std_opts("the planned trajectories as a TRAJECTORY .tkb, the scene recorded:\n"
@@ -179,7 +181,8 @@ int body(int argc, char** argv) {
        {"scene", required_argument, kScene},       {"clearance", required_argument, kClearance},
        {"link-radius", required_argument, kLinkRadius}, {"radius", required_argument, kRadius},
        {"throwset", required_argument, kThrowset}, {"samples", required_argument, kSamples},
-       {"rows", required_argument, kPlan},         {"format", required_argument, kFormat}},
+       {"rows", required_argument, kPlan},         {"format", required_argument, kFormat},
+       {"no-scene", no_argument, kNoScene}},
       {&robot_opts, &threads_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); });
 
   pl::ThrowPlanOptions opt;
@@ -236,6 +239,7 @@ int body(int argc, char** argv) {
       case kSamples: samples = cli::output_path("--samples", arg); break;
       case kPlan: rows_path = cli::output_path("--rows", arg); break;
       case kFormat: format = cli::row_formats().parse("--format", arg); break;
+      case kNoScene: opt.scene_checks = false; break;
     }
   }
   if (args.done()) return 0;

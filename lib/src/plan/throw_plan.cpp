@@ -8,6 +8,7 @@
 #include "throwkit/core/error.hpp"
 #include "throwkit/core/format.hpp"
 #include "throwkit/core/value_error.hpp"
+#include "throwkit/robot/tip_motion.hpp"
 #include "throwkit/trajectory/hand_roll.hpp"
 
 namespace throwkit::plan {
@@ -82,6 +83,7 @@ ThrowPlanner::ThrowPlanner(query::ThrowQuery& query, const trajectory::Planner& 
     : query_(query),
       planner_(planner),
       chain_(chain),
+      tip_(chain),
       checker_(checker),
       scene_(scene),
       ground_z_(ground_z),
@@ -127,6 +129,22 @@ TargetPlan ThrowPlanner::plan(const Eigen::Vector3d& target) {
       refuse(Refusal::palm, "the release velocity points into the palm");
       continue;
     }
+    // the release state's own tip acceleration: the trajectory arrives with zero joint
+    // acceleration, so the tip accelerates by J'(q) q' there whatever the time-scaling; above a
+    // Cartesian limit the release state is refused before planning (a certificate, not a search)
+    {
+      const std::vector<double> zero(static_cast<size_t>(thr.q.size()), 0.0);
+      const TipMotion m = tip_.twist_rate(thr.q.data(), thr.dq.data(), zero.data());
+      const trajectory::ArmLimits& lim = planner_.limits();
+      if (m.a.norm() > lim.cart_a || m.dw.norm() > lim.rot_a) {
+        const bool lin = m.a.norm() > lim.cart_a;
+        refuse(Refusal::cartesian, std::string("the release state's own tip ") + (lin ? "acceleration " : "rotational acceleration ") +
+                                       g3(lin ? m.a.norm() : m.dw.norm()) + (lin ? " m/s^2" : " rad/s^2") +
+                                       " is above the limit " + g3(lin ? lim.cart_a : lim.rot_a) +
+                                       " (zero joint acceleration at the release)");
+        continue;
+      }
+    }
     ++out.n_tried;
     PlannedThrow p;
     p.release = thr;
@@ -147,6 +165,11 @@ TargetPlan ThrowPlanner::plan(const Eigen::Vector3d& target) {
     p.q_r = rolled.q_r;
     p.dq_r = thr.dq;
     p.ddq_r = p.tr.at(p.tr.t_release).ddq;
+    if (!opt_.scene_checks) {
+      out.planned.push_back(std::move(p));
+      if (opt_.select == Select::first || static_cast<int>(out.planned.size()) >= opt_.keep) break;
+      continue;
+    }
     const scene::ClearanceResult arm = checker_.check_arm(motion_of(p.tr), 0, p.tr.t_end, world, p.tr.t_release);
     if (!arm.ok) {
       refuse(arm.self ? Refusal::self : Refusal::scene,

@@ -8,6 +8,7 @@
 #include <kdl/frames.hpp>
 
 #include "throwkit/core/error.hpp"
+#include "throwkit/robot/revolute_chain.hpp"
 
 namespace throwkit::scene {
 
@@ -90,20 +91,6 @@ ArmShape element_capsule(const LinkCollision& c) {
   return s;
 }
 
-// Every path link's frame in the base frame at q = 0.
-std::vector<KDL::Frame> frames_at_zero(const RobotModel& robot) {
-  std::vector<KDL::Frame> tips;
-  KDL::Frame P = KDL::Frame::Identity();
-  for (unsigned k = 0; k < robot.chain().getNrOfSegments(); ++k) {
-    P = P * robot.chain().getSegment(k).pose(0.0);
-    tips.push_back(P);
-  }
-  std::vector<KDL::Frame> out;
-  for (const ChainLink& l : robot.path_links())
-    out.push_back(l.segment < 0 ? l.offset : tips[static_cast<size_t>(l.segment)] * l.offset);
-  return out;
-}
-
 }  // namespace
 
 const char* shape_source_name(ShapeSource s) {
@@ -117,8 +104,16 @@ const char* shape_source_name(ShapeSource s) {
 
 ArmShapes ArmShapes::from_robot(const RobotModel& robot, double link_radius, double ball_radius) {
   ArmShapes out;
-  out.chain_ = robot.chain();
   out.dof_ = robot.dof();
+  for (unsigned k = 0; k < robot.chain().getNrOfSegments(); ++k) {
+    const KDL::Segment& seg = robot.chain().getSegment(k);
+    Segment sg;
+    sg.origin = seg.getJoint().JointOrigin();
+    sg.axis = seg.getJoint().JointAxis();
+    sg.fixed = seg.getJoint().getType() == KDL::Joint::None;
+    sg.f_tip = seg.getFrameToTip();
+    out.segments_.push_back(sg);
+  }
   const std::vector<ChainLink>& links = robot.path_links();
   for (const ChainLink& l : links) out.link_offsets_.push_back(l.offset);
   const auto add = [&](const std::string& name, int link, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r) {
@@ -173,7 +168,11 @@ ArmShapes ArmShapes::from_robot(const RobotModel& robot, double link_radius, dou
       out.source_ = ShapeSource::link_segments;
       // from each link's origin to the next link's: a joint turns about the child's origin, so that
       // point is fixed in the parent link's frame (read at q = 0)
-      const std::vector<KDL::Frame> world = frames_at_zero(robot);
+      std::vector<KDL::Frame> tips, world;
+      KDL::Frame P = KDL::Frame::Identity();
+      for (int k = 0; k < out.dof_; ++k) tips.push_back(P = P * out.segment_pose(k, 0.0));
+      for (const ChainLink& l : links)
+        world.push_back(l.segment < 0 ? l.offset : tips[static_cast<size_t>(l.segment)] * l.offset);
       for (size_t i = 0; i + 1 < links.size(); ++i) {
         const KDL::Vector next = (world[i].Inverse() * world[i + 1]).p;
         if (next.Norm() < 1e-9 && i > 0) continue;  // coincident frames: a neighbour's capsule covers it
@@ -205,9 +204,8 @@ ArmShapes ArmShapes::from_robot(const RobotModel& robot, double link_radius, dou
   std::vector<KDL::Frame> tipf(static_cast<size_t>(n));
   KDL::Frame P = KDL::Frame::Identity();
   for (int k = 0; k < n; ++k) {
-    const KDL::Segment& seg = out.chain_.getSegment(static_cast<unsigned>(k));
-    origin[static_cast<size_t>(k)] = eig(P * seg.getJoint().JointOrigin());
-    P = P * seg.pose(0.0);
+    origin[static_cast<size_t>(k)] = eig(P * out.segments_[static_cast<size_t>(k)].origin);
+    P = P * out.segment_pose(k, 0.0);
     tipf[static_cast<size_t>(k)] = P;
   }
   out.reach_ = Eigen::VectorXd::Zero(n);
@@ -248,12 +246,20 @@ void ArmShapes::in_segment_frame(int i, Eigen::Vector3d& a, Eigen::Vector3d& b) 
   b = eig(off * kdl(s.b));
 }
 
+KDL::Frame ArmShapes::segment_pose(int k, double q) const {
+  const Segment& s = segments_[static_cast<size_t>(k)];
+  if (s.fixed) return s.f_tip;
+  // a turn by q about the axis through the joint's origin, then the segment's tip frame
+  const KDL::Rotation R = KDL::Rotation::Rot2(s.axis, q);
+  return KDL::Frame(R, s.origin - R * s.origin) * s.f_tip;
+}
+
 void ArmShapes::place(const double* q, std::vector<Capsule>& out) const {
   const int n = dof_;
-  KDL::Frame tips[64];
+  KDL::Frame tips[RevoluteChain::kMaxDof];
   KDL::Frame P = KDL::Frame::Identity();
-  for (int k = 0; k < n && k < 64; ++k) {
-    P = P * chain_.getSegment(static_cast<unsigned>(k)).pose(q[k]);
+  for (int k = 0; k < n && k < RevoluteChain::kMaxDof; ++k) {
+    P = P * segment_pose(k, q[k]);
     tips[k] = P;
   }
   out.resize(shapes_.size());

@@ -17,6 +17,7 @@
 
 #include "throwkit/query/throw_query.hpp"
 #include "throwkit/robot/revolute_chain.hpp"
+#include "throwkit/robot/tip_motion.hpp"
 #include "throwkit/scene/motion_clearance.hpp"
 #include "throwkit/scene/scene.hpp"
 #include "throwkit/trajectory/throw_trajectory.hpp"
@@ -53,6 +54,7 @@ struct ThrowPlanOptions {
   double ball_radius = 0.03; //!< [m]
   double gravity = 9.81;     //!< the BRT's [m/s^2]
   double ball_clear_within = 0.2;  //!< the freed ball must clear the hand within this [s]
+  bool scene_checks = true;  //!< false: no clearance checks (scene, self, ball), for measuring what they cost
 };
 
 //! The planned throw of a target.
@@ -90,6 +92,7 @@ class ThrowPlanner {
   query::ThrowQuery& query_;
   const trajectory::Planner& planner_;
   const RevoluteChain& chain_;
+  TipMotionModel tip_;
   const scene::ClearanceChecker& checker_;
   const scene::Scene& scene_;
   double ground_z_;

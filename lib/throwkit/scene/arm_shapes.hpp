@@ -68,7 +68,15 @@ class ArmShapes {
   void in_segment_frame(int i, Eigen::Vector3d& a, Eigen::Vector3d& b) const;
 
  private:
-  KDL::Chain chain_;
+  //! Chain segment k's pose at joint value q (KDL's Segment::pose caches its last value in the
+  //! shared chain, which is not safe across threads: computed here from the joint's axis).
+  KDL::Frame segment_pose(int k, double q) const;
+  struct Segment {
+    KDL::Vector origin, axis;  //!< the joint's origin and unit axis in the segment's root frame
+    KDL::Frame f_tip;          //!< root -> tip at q = 0
+    bool fixed = false;
+  };
+  std::vector<Segment> segments_;
   std::vector<KDL::Frame> link_offsets_;  //!< per path link: its segment's tip frame -> link frame
   std::vector<ArmShape> shapes_;
   std::vector<std::pair<int, int>> self_pairs_;
