@@ -29,6 +29,7 @@ add_library(throwkit SHARED
   src/robot/kinematics.cpp
   src/robot/limits_profile.cpp
   src/robot/revolute_chain.cpp
+  src/robot/ready_pose.cpp
   src/robot/robot.cpp
   src/robot/robot_provenance.cpp
   src/robot/share_dir.cpp

@@ -116,7 +116,7 @@ status 3 throw-sim -i "$tmp/brt.tkb" --target 1,0,0 -o "$W/x.csv"; message throw
 status 3 throw-sim -i "$tmp/traj.tkb" -o "$W/x.csv";      message throw-sim "has no target"
 status 3 throw-sim "${TS[@]}" --robot "$tmp/bad.urdf" -o "$W/x.csv"
 status 3 throw-sim "${TS[@]}" --robot "$share/robots/fr3.urdf" --limits "$share/robots/panda.limits" --tip fr3_hand_tcp --base fr3_link0 -o "$W/x.csv"
-message throw-sim "planned for another robot"
+message throw-sim "of the robot"
 # brt-gen and bottle-sim read no input file: no status 3 exists for them.
 
 # ---- 1: ran fine, no solution ---------------------------------------------------------------

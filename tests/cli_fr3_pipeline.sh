@@ -62,6 +62,11 @@ awk -F, 'NR > 1 && $4 == "ok" {
 "$bin/throw-traj" --robot fr3 -i "$tmp/throws.tkb" -q -o "$tmp/traj.tkb" 2>"$tmp/traj.err"
 rc=$?
 [ $rc -eq 0 ] || [ $rc -eq 1 ] || fail "FR3 throw-traj exit $rc: $(head -c 300 "$tmp/traj.err")"
+if [ $rc -eq 0 ]; then  # throw-sim takes the FR3 from the trajectory file
+  "$bin/throw-sim" -i "$tmp/traj.tkb" --throw 0 -q -o "$tmp/sim.csv" 2>"$tmp/sim.err"
+  rc=$?
+  [ $rc -eq 0 ] || [ $rc -eq 1 ] || fail "FR3 throw-sim without --robot: exit $rc, $(cat "$tmp/sim.err")"
+fi
 # without --robot the query takes the robot the hedgehog was built for: the same rows as with it
 "$bin/hedgehog-query" --hedgehog "$tmp/fr3.tkb" --brt "$tmp/brt.tkb" --targets "$tmp/targets.txt" -q \
   -o "$tmp/throws_auto.csv" || fail "FR3 hedgehog-query without --robot found no throw"

@@ -103,7 +103,7 @@ printf '%s\n%s\n' "$Q $DQ $target" "$Q $DQ $t2" | "$BIN/make_throwset" "$T/ts2.t
 # Bad inputs.
 sed 's/panda_joint1"/panda_joint1" /' "$SHARE/robots/panda.urdf" >"$T/other.urdf"
 run 3 -i "$T/traj.tkb" --robot "$T/other.urdf" --limits "$SHARE/robots/panda.limits"
-one_line "other robot" "$T/traj.tkb: planned for another robot"
+one_line "other robot" "$T/other.urdf: SHA-256"
 # (a trajectory outside the joint limits of the same URDF: test_sim, the file cannot be forged here)
 run 2 -i "$T/traj.tkb" --target 0.05,0,0
 one_line "box on the base" "--box-size: box of outer size"

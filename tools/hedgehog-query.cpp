@@ -75,7 +75,7 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "      --select S           margin (largest max speed - speed), speed (lowest peak\n"
       "                           |dq_i|/dq_max_i) or landing (lowest landing speed) [margin]\n"
       "      --all                every verified throw per target, not only the best\n"
-      "      --max-candidates N   candidates turned into throws per target [32; all with --all]\n"
+      "      --max-candidates N   candidates turned into throws per target [64; all with --all]\n"
       "      --raw                print the unrefined grid answers (status raw) with their\n"
       "                           landing error instead of exact throws\n"
       "      --speed-limits M     stoppable: only releases the arm can reach and brake from,\n"

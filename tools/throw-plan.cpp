@@ -30,6 +30,7 @@
 #include "throwkit/query/target_list.hpp"
 #include "throwkit/query/throw_query.hpp"
 #include "throwkit/query/throwset.hpp"
+#include "throwkit/robot/ready_pose.hpp"
 #include "throwkit/robot/revolute_chain.hpp"
 #include "throwkit/robot/robot_provenance.hpp"
 #include "throwkit/scene/arm_shapes.hpp"
@@ -267,8 +268,19 @@ int body(int argc, char** argv) {
   cli::check_outputs({{"--rows", output}, {"--throwset", throwset}, {"--samples", samples}, {"-o", plan_path}},
                      {{"--hedgehog", hh_path}, {"--brt", brt_path}, {"--targets", targets_path}, {"--scene", scene_path},
                       {"--robot", robot.urdf_path()}, {"--limits", rs.limits_path}});
+  // a hedgehog built around another mount: its configurations were checked against that one; every
+  // trajectory is checked against this run's scene anyway
+  for (const auto& [k, v] : hh.meta)
+    if (k == "mount" || k == "mount_size") {
+      const std::string mine = k == "mount" ? sc::mount_kind_name(scene.mount.kind)
+                                            : throwkit::format_double(scene.mount.size.x()) + "," +
+                                                  throwkit::format_double(scene.mount.size.y());
+      if (v != mine && !quiet)
+        std::fprintf(stderr, "throw-plan: note: %s was built around the %s %s, this run plans around %s (every trajectory is checked against this run's)\n",
+                     hh_path.c_str(), k.c_str(), v.c_str(), mine.c_str());
+    }
   const int n = robot.dof();
-  Eigen::VectorXd start = pl::default_start(robot);
+  Eigen::VectorXd start = throwkit::ready_pose(robot);
   if (!start_text.empty()) {
     const std::vector<double> v = cli::parse_list("--start", start_text, n);
     start = Eigen::Map<const Eigen::VectorXd>(v.data(), n);

@@ -236,13 +236,17 @@ int body(int argc, char** argv) {
   bo.trace = !trace.empty();
   sim::check_batch_options(bo);
 
-  const throwkit::RobotSetup setup = robot_opts.load();
+  tj::TrajectoryFile file = tj::read_trajectory_file(input);
+  // the robot the trajectories were planned for, unless --robot/--limits say otherwise
+  const throwkit::RobotSetup setup = robot_opts.load_for(
+      {{"robot", file.meta.robot}, {"robot_sha256", file.meta.robot_sha256}, {"limits", file.meta.limits},
+       {"limits_sha256", file.meta.limits_sha256}, {"base", file.meta.base}, {"tip", file.meta.tip}},
+      input);
   const throwkit::RobotModel& robot = setup.robot;
   cli::check_outputs({{"-o", output}, {"--trace", trace}}, {{"-i", input},
                                                             {"--flipset", flipset},
                                                             {"--robot", robot.urdf_path()},
                                                             {"--limits", setup.limits_path}});
-  tj::TrajectoryFile file = tj::read_trajectory_file(input);
   // The default ground is below the lowest box of the whole file, so that a throw simulated alone
   // (--throw, --throws) meets the same ground as in the whole run and gets the same row.
   double lowest = have_target ? target_override.z() : 0;

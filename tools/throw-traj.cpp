@@ -15,6 +15,7 @@
 #include "throwkit/core/value_error.hpp"
 #include "throwkit/io/atomic_file.hpp"
 #include "throwkit/io/sha256.hpp"
+#include "throwkit/robot/ready_pose.hpp"
 #include "throwkit/robot/revolute_chain.hpp"
 #include "throwkit/robot/robot.hpp"
 #include "throwkit/trajectory/throw_selection.hpp"
@@ -46,8 +47,8 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "      --row K              only row K of the input (0-based) [every row]\n"
       "      --q LIST             one release configuration q1,...,qN [rad] (with --dq)\n"
       "      --dq LIST            its release joint velocities [rad/s]\n"
-      "      --start LIST         start configuration, at rest [rad]\n"
-      "                           [Panda ready pose 0,-pi/4,0,-3pi/4,0,pi/2,pi/4]\n",
+      "      --start LIST         start configuration, at rest [rad] [the ready pose\n"
+      "                           0,-pi/4,0,-3pi/4,0,pi/2,pi/4 for 7 joints, else mid-range]\n",
       out);
   cli::RobotOptions::help(out);
   std::fprintf(out,
@@ -161,8 +162,7 @@ int body(int argc, char** argv) {
   const int n = robot.dof();
   Eigen::VectorXd start(n);
   if (starttext.empty()) {
-    if (n != 7) throw usage_error("--start: the default ready pose is for 7 joints, the chain has " + std::to_string(n));
-    start << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
+    start = throwkit::ready_pose(robot);
   } else {
     const std::vector<double> v = cli::parse_list("--start", starttext, n);
     start = Eigen::Map<const Eigen::VectorXd>(v.data(), n);

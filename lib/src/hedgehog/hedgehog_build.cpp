@@ -22,6 +22,7 @@
 #include "throwkit/hedgehog/mesh_shard.hpp"
 #include "throwkit/lp/speed_dual.hpp"
 #include "throwkit/lp/velocity_lp.hpp"
+#include "throwkit/robot/ready_pose.hpp"
 
 namespace throwkit {
 
@@ -119,6 +120,8 @@ class CellWorker {
       es.computeDirect(G, Eigen::EigenvaluesOnly);
       if (std::sqrt(std::max(es.eigenvalues()(0), 0.0)) < opt_.sv_min) return false;
     }
+    // the configuration itself must stand clear of the mount and of itself
+    if (setup_.scene_check && !setup_.scene_check->check_pose(q, setup_.scene_boxes).ok) return false;
     const double a = std::atan2(p.y() - setup_.axis_point.y(), p.x() - setup_.axis_point.x());
     const double ca = std::cos(a), sa = std::sin(a);
     Eigen::Map<Eigen::Matrix<double, 3, Eigen::Dynamic>> Jr(c.Jr, 3, n_);
@@ -377,6 +380,18 @@ HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, c
     }
   }
   s.mesh = JointMesh::make(s.selection, lim.q_min, lim.q_max, opt.dq, opt.joint_margin, s.joint_names);
+  if (opt.scene) {
+    scene::ArmShapes shapes = scene::ArmShapes::from_robot(robot, scene::kDefaultLinkRadius, 0);
+    shapes.set_reference(ready_pose(robot), opt.clearance);
+    s.scene_check = std::make_shared<const scene::ClearanceChecker>(shapes, Eigen::VectorXd::Zero(robot.dof()),
+                                                                    opt.clearance);
+    // the block at any turn of joint 1 lies in the square of its diagonal; it reaches far down
+    scene::Scene world;
+    world.mount = opt.mount;
+    world.mount.size = Eigen::Vector2d::Constant(opt.mount.size.norm());
+    for (const scene::Aabb& b : scene::mount_and_ground(world, -100))
+      if (b.name != "ground") s.scene_boxes.push_back(b);
+  }
   const int64_t size = s.mesh.size();
   if (size >= (int64_t(1) << 40))  // 16 B of binning pairs per configuration (below): over 16 TiB
     throw ValueError("dq", "joint mesh step dq " + format_double(opt.dq) +

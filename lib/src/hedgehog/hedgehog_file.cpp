@@ -1,4 +1,5 @@
 #include "throwkit/hedgehog/hedgehog_file.hpp"
+#include "throwkit/scene/scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -115,6 +116,11 @@ Metadata hedgehog_metadata(const HedgehogOptions& opt, const HedgehogSetup& setu
   add("cartesian_limit", tkb::format_bool(opt.cartesian_limit));
   add("cap", format_double(setup.cap));
   add("speed_limits", opt.stoppable ? "stoppable" : "constant");
+  if (opt.scene) {
+    add("mount", scene::mount_kind_name(opt.mount.kind));
+    add("mount_size", format_double(opt.mount.size.x()) + "," + format_double(opt.mount.size.y()));
+    add("clearance", format_double(opt.clearance));
+  }
   add("joints", join(setup.joint_names, ","));
   std::vector<std::string> meshed, hold;
   for (int i : setup.mesh.joints) meshed.push_back(setup.joint_names[i]);

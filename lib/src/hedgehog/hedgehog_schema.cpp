@@ -38,6 +38,11 @@ tkb::Schema make() {
       {"speed_limits", MetaType::choice, "", "`stoppable`: each meshed joint's speed bound is min(dq_max, sqrt(2 ddq_max d)), "
        "d the distance to its nearer position limit (the arm reaches and brakes from every stored speed); `constant`: "
        "dq_max (the report's model; files without the key)", tkb::Presence::optional, {"stoppable", "constant"}},
+      {"mount", MetaType::choice, "", "configurations within `clearance` of this mount (at any turn of joint 1) or of "
+       "the arm itself were left out; absent: every configuration was kept (`--no-scene`)", tkb::Presence::optional,
+       {"pedestal", "table"}},
+      {"mount_size", MetaType::list, "m", "x, y extent of the mount block", tkb::Presence::optional},
+      {"clearance", MetaType::real, "m", "clearance of the configurations from the mount and the arm", tkb::Presence::optional},
       {"joints", MetaType::text, "", "chain joint names, comma-separated (the `n` columns)"},
       {"mesh_joints", MetaType::text, "", "meshed joints, comma-separated"},
       {"mesh", MetaType::text, "rad", "per meshed joint `name=START:STEP:COUNT`"},

@@ -66,17 +66,6 @@ const char* refusal_name(Refusal r) {
 
 const char* select_name(Select s) { return s == Select::duration ? "duration" : "first"; }
 
-Eigen::VectorXd default_start(const RobotModel& robot) {
-  const int n = robot.dof();
-  Eigen::VectorXd q(n);
-  if (n == 7) {
-    q << 0, -M_PI / 4, 0, -3 * M_PI / 4, 0, M_PI / 2, M_PI / 4;
-    const JointLimits& l = robot.limits();
-    if ((q.array() >= l.q_min.array()).all() && (q.array() <= l.q_max.array()).all()) return q;
-  }
-  return 0.5 * (robot.limits().q_min + robot.limits().q_max);
-}
-
 ThrowPlanner::ThrowPlanner(query::ThrowQuery& query, const trajectory::Planner& planner, const RevoluteChain& chain,
                            const scene::ClearanceChecker& checker, const scene::Scene& scene, double ground_z,
                            Eigen::VectorXd start, ThrowPlanOptions options)

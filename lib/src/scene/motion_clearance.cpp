@@ -107,6 +107,17 @@ ClearanceResult ClearanceChecker::check_arm(const MotionFn& motion, double t0, d
   }
 }
 
+ClearanceResult ClearanceChecker::check_pose(const double* q, const std::vector<Aabb>& world) const {
+  const int n = shapes_.dof();
+  // at rest the bound never moves a shape: one node proves it (t_release 0: the ball left out)
+  return check_arm([&](double, double* qq, double* v) {
+    for (int i = 0; i < n; ++i) {
+      qq[i] = q[i];
+      v[i] = 0;
+    }
+  }, 0, 0, world, 0);
+}
+
 ClearanceResult ClearanceChecker::check_ball(const MotionFn& motion, double t_release, double t_land,
                                              const Eigen::Vector3d& p0, const Eigen::Vector3d& v0, double gravity,
                                              double r, double clear_within, const std::vector<Aabb>& world) const {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,8 @@
 #include "throwkit/robot/joint_mesh.hpp"
 #include "throwkit/robot/revolute_chain.hpp"
 #include "throwkit/robot/robot.hpp"
+#include "throwkit/scene/motion_clearance.hpp"
+#include "throwkit/scene/scene.hpp"
 
 namespace throwkit {
 
@@ -47,6 +50,13 @@ struct HedgehogOptions {
   //! joints, set online, keep dq_max_i). Needs the profile's accelerations (prepare_hedgehog);
   //! false: constant bounds dq_max_i, the report's model.
   bool stoppable = false;
+  //! Leave out configurations in which an arm shape comes within `clearance` of the mount block
+  //! (its footprint widened to the square that holds it at every turn of joint 1, which the query
+  //! sets online) or of another arm shape (docs/hedgehog.md); false: every configuration, as the
+  //! report.
+  bool scene = false;
+  scene::Mount mount;
+  double clearance = scene::kDefaultClearance;
   int keep = 1;                    //!< best configurations kept per cell (K)
   int threads = 0;                 //!< worker threads; 0 = all cores
   int shard = 1, shards = 1;       //!< build shard K of N (1-based), see mesh_shard.hpp
@@ -72,6 +82,9 @@ struct HedgehogSetup {
   Eigen::VectorXd dq_limit;             //!< joint speed limits m [rad/s]: |dq_i| <= m_i
   Eigen::VectorXd ddq_limit;            //!< with HedgehogOptions::stoppable: joint accelerations [rad/s^2]
   Eigen::VectorXd q_min, q_max;         //!< joint position limits [rad]
+  //! With HedgehogOptions::scene: the static check of a configuration, and the boxes it checks.
+  std::shared_ptr<const scene::ClearanceChecker> scene_check;
+  std::vector<scene::Aabb> scene_boxes;
   double cap = std::numeric_limits<double>::infinity();  //!< vmax cap [m/s]
   Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();  //!< d and azimuth are measured from here
   std::vector<std::pair<int64_t, int64_t>> shard_runs;  //!< this shard's mesh index runs [begin, end)

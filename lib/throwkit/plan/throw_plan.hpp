@@ -100,8 +100,5 @@ class ThrowPlanner {
   ThrowPlanOptions opt_;
 };
 
-//! The start pose when none is given: the Panda's and FR3's ready pose for 7 joints
-//! (0, -pi/4, 0, -3pi/4, 0, pi/2, pi/4), else the middle of every joint's range.
-Eigen::VectorXd default_start(const RobotModel& robot);
 
 }  // namespace throwkit::plan

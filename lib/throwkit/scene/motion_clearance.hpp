@@ -52,6 +52,10 @@ class ClearanceChecker {
                              const Eigen::Vector3d& v0, double gravity, double r, double clear_within,
                              const std::vector<Aabb>& world = {}) const;
 
+  //! One configuration at rest: every arm shape (but the ball) against `world` and the self pairs;
+  //! ok when every gap is at least the clearance.
+  ClearanceResult check_pose(const double* q, const std::vector<Aabb>& world) const;
+
   double clearance() const { return clearance_; }
   const ArmShapes& shapes() const { return shapes_; }
 
