@@ -144,11 +144,28 @@ status 4 throw-traj --q "$TQ" --dq "$TDQ" -o "$W/no/dir/x.tkb"
 status 4 throw-traj --q "$TQ" --dq "$TDQ" --csv "$W/no/dir/x.csv"
 status 4 throw-sim "${TS[@]}" -o "$W/no/dir/x.csv"
 status 4 throw-sim "${TS[@]}" --trace "$W/no/dir/x.csv" -o "$W/x.csv"
+# full TOOL ARGS...: standard output on a full disk is exit 4 with exactly one stderr line (also
+# where the run alone would be 1: its rows never arrived).
+full() {
+  local tool=$1; shift
+  "$bin/$tool" "$@" >/dev/full 2>"$tmp/err"; local st=$?
+  [ $st -eq 4 ] || fail "$tool $* >/dev/full: exit $st, want 4"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^$tool: " "$tmp/err" ||
+    fail "$tool $* >/dev/full: stderr is not one '$tool: ...' line: $(cat "$tmp/err")"
+}
 if [ -w /dev/full ]; then
-  "$bin/tk-info" "$tmp/brt.tkb" >/dev/full 2>"$tmp/err"; st=$?
-  [ $st -eq 4 ] || fail "tk-info >/dev/full: exit $st, want 4"
-  "$bin/tk-dump" "$tmp/brt.tkb" states >/dev/full 2>"$tmp/err"; st=$?
-  [ $st -eq 4 ] || fail "tk-dump >/dev/full: exit $st, want 4"
+  full tk-info "$tmp/brt.tkb"
+  full tk-info --json "$tmp/brt.tkb"
+  full tk-info --get gravity "$tmp/brt.tkb"
+  full tk-dump "$tmp/brt.tkb" states
+  full brt-gen -q -o - --land-vr 1 --land-vz -3
+  full bottle-sim --t-end 0.1 -q
+  full flip-solve --q "$Q" --no-cartesian-limit -q
+  full hedgehog-query "${HQ[@]}"
+  full hedgehog-query --hedgehog "$tmp/hh.tkb" --brt "$tmp/brt.tkb" --target 10,0,0 -q
+  full throw-traj --q "$TQ" --dq "$TDQ" -q --samples -
+  full throw-sim "${TS[@]}" -q
+  full tk-info --help
 fi
 
 # ---- 0 ----------------------------------------------------------------------------------------

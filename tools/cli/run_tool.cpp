@@ -14,7 +14,12 @@ namespace throwkit::cli {
 
 namespace {
 
+// Set once a run's error line is out: a failed standard output found afterwards (the same full
+// disk that the error was about) adds no second line.
+bool reported = false;
+
 void print_error(const char* name, std::string message) {
+  reported = true;
   std::fflush(stdout);
   for (char& ch : message)
     if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) ch = '?';
@@ -67,8 +72,9 @@ int run_tool(const char* name, int argc, char** argv, int (*body)(int, char**), 
   errno = 0;
   if (cout_failed || std::fflush(stdout) != 0 || std::ferror(stdout) || std::fclose(stdout) != 0) {
     if (errno == EPIPE) return status;  // the reader has gone: nothing more to say
-    std::fprintf(stderr, "%s: writing to standard output failed: %s\n", name,
-                 errno ? std::strerror(errno) : "write error");
+    if (!reported)
+      std::fprintf(stderr, "%s: writing to standard output failed: %s\n", name,
+                   errno ? std::strerror(errno) : "write error");
     if (status == 0) status = static_cast<int>(Exit::internal);
   }
   return status;

@@ -17,7 +17,8 @@ std::string command_line(int argc, char** argv);
 //! Runs body(argc, argv) and turns exceptions into "NAME: message" on stderr plus the mapped
 //! exit status. A ValueError whose field is in `flags` reads "NAME: FLAG: message". Control
 //! bytes in the message (e.g. from a binary input file) are printed as '?' so the message stays
-//! one line; flushes and closes stdout, reporting a failed close (full disk) as exit 4.
+//! one line; flushes and closes stdout, reporting a failed close (full disk) as exit 4 with
+//! one line of its own, or none when the failure was already reported.
 int run_tool(const char* name, int argc, char** argv, int (*body)(int, char**), const FieldFlags& flags = {});
 
 }  // namespace throwkit::cli
