@@ -59,7 +59,7 @@ status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --dq 0;  message hedgehog-build
 status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --joint-margin 2; message hedgehog-build "--joint-margin: "
 status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --lp x;  message hedgehog-build "--lp: 'x' is not one of pinv, full"
 status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --threads 0
-status 2 throw-sim "${TS[@]}" -o "$W/x.csv" --timestep 0;  message throw-sim "--timestep: time step must be in (0, 0.01] [s], got 0"
+status 2 throw-sim "${TS[@]}" -o "$W/x.csv" --timestep 0;  message throw-sim "--timestep: time step must be in [1e-5, 0.01] [s], got 0"
 status 2 throw-sim "${TS[@]}" -o "$W/x.csv" --target 0,0.05,0; message throw-sim "--box-size: "
 status 2 throw-sim "${TS[@]}" -o "$W/x.csv" --condim 2;    message throw-sim "--condim: contact dimensionality must be 1, 3, 4 or 6, got 2"
 status 2 flip-solve --q "$Q" -o "$W/x.csv" --gravity -1;  message flip-solve "--gravity: gravity must be > 0"
@@ -82,7 +82,7 @@ status 2 hedgehog-query "${HQ[@]}" --gamma-tol -1deg;    message hedgehog-query 
 status 2 hedgehog-query "${HQ[@]}" --match fastest;      message hedgehog-query "--match: 'fastest' is not one of iterative, sorted, vectorized, indexed"
 status 2 hedgehog-query "${HQ[@]}" --format xml;         message hedgehog-query "--format: 'xml' is not one of csv, jsonl"
 status 2 hedgehog-query --brt "$tmp/brt.tkb" --target 1,0,0; message hedgehog-query "missing --hedgehog FILE"
-status 2 throw-traj --q "$TQ" --dq "$TDQ" --rate 0;       message throw-traj "--rate: must be in (0, 100000] Hz, got 0"
+status 2 throw-traj --q "$TQ" --dq "$TDQ" --rate 0;       message throw-traj "--rate: sample rate must be in [100, 100000] [Hz], got 0"
 status 2 throw-traj --q "$TQ" --dq "$TDQ" --select fastest; message throw-traj "--select: 'fastest' is not a selection (duration)"
 status 2 throw-traj --q 0,2.0,0,-1.8,0,2.0,0.8 --dq "$TDQ"; message throw-traj "release joint position q2 = 2 rad is outside"
 status 2 throw-traj --q "$TQ";                            message throw-traj "--q needs --dq"

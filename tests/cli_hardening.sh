@@ -54,6 +54,29 @@ st=$?
 [ $st -eq 0 ] || fail "bottle-sim streamed trajectory: exit $st ($(cat "$T/err"))"
 [ "$(wc -l <"$T/w/traj.csv")" -eq 100002 ] || fail "bottle-sim trajectory rows: $(wc -l <"$T/w/traj.csv")"
 
+# One value that would make a run endless or stretch its output (issue 28): a step, rate,
+# tolerance or scale outside its physical bounds is exit 2 naming the flag and the unit.
+"$BIN/throw-traj" --q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0 -q -o "$T/tr1.tkb" 2>"$T/err" ||
+  fail "throw-traj sample: $(cat "$T/err")"
+for v in 1e-300 9e-06 0.011; do
+  expect 2 "throw-sim: --timestep: time step must be in \[1e-5, 0.01\] \[s\], got $v" \
+    throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --timestep $v
+done
+for v in 1e-300 0.04; do
+  expect 2 "throw-sim: --speed-scale: playback rate must be in \[0.05, 1.5\] \[times the planned speed\], got $v" \
+    throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --speed-scale $v
+done
+expect 0 '' throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --timestep 1e-4 --speed-scale 0.05 -q -o s.csv
+for v in 1e-300 1e-10; do
+  expect 2 "flip-solve: --vz-tol: v_z search tolerance must be >= 1e-9 \[m/s\], got $v" flip-solve --q $Q --no-cartesian-limit --vz-tol $v
+done
+expect 0 '' flip-solve --q $Q --no-cartesian-limit --vz-tol 1e-9 -q
+for v in 1e-06 0.001 99 100001; do
+  expect 2 "throw-traj: --rate: sample rate must be in \[100, 100000\] \[Hz\], got $v" \
+    throw-traj --q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0 -o x.tkb --rate $v
+done
+expect 0 '' throw-traj --q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0 -q -o x.tkb --rate 100
+
 # ---- 2. non-finite results are no success ------------------------------------------------------
 expect 2 'flip-solve: the result is not finite: ' flip-solve --q $Q --land-z -1e308 --no-cartesian-limit
 expect 2 'flip-solve: the result is not finite: ' flip-solve --q $Q --land-z -1e308

@@ -128,7 +128,7 @@ one_line "no wall" "--box-wall: box wall thickness must be > 0 [m], got 0"
 run 2 -i "$T/traj.tkb" --box-floor -1
 one_line "no floor" "--box-floor: box floor thickness must be > 0 [m], got -1"
 run 2 -i "$T/traj.tkb" --timestep 0
-one_line "timestep" "--timestep: time step must be in (0, 0.01] [s], got 0"
+one_line "timestep" "--timestep: time step must be in [1e-5, 0.01] [s], got 0"
 run 2 -i "$T/traj.tkb" --solref 0.02
 one_line "solref" "--solref: "
 run 2 -i "$T/traj.tkb" --radius 0.05

@@ -69,7 +69,7 @@ run 2 --q 0,2.0,0,-1.8,0,2.0,0.8 --dq $DQ
 one_line_error "release q" "release joint position q2 = 2 rad is outside its limits [-1.7628, 1.7628] rad"
 run 2 --q $Q --dq 0,1.2,3.1,1.0,0,0.5,0
 one_line_error "release dq" "release joint velocity dq3 = 3.1 rad/s exceeds its limit 2.175 rad/s"
-run 2 --q $Q --dq $DQ --rate 0; one_line_error "--rate 0" "--rate: must be in (0, 100000] Hz, got 0"
+run 2 --q $Q --dq $DQ --rate 0; one_line_error "--rate 0" "--rate: sample rate must be in [100, 100000] [Hz], got 0"
 run 2 --q $Q --dq $DQ --release-delay -0.1; one_line_error "negative delay" "--release-delay: must be in [0, 10] s, got -0.1"
 run 2 --q $Q --dq $DQ -o - --csv -; one_line_error "two stdouts" "-o and --csv cannot both be '-' (stdout)"
 # No feasible stop: exit 1 naming the joint.

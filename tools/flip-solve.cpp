@@ -53,7 +53,7 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "      --pinv-solver %s  the pinv LP exactly in closed form, or by the\n"
       "                           dense simplex (same optimum) [closed]\n"
       "      --vz-grid N          outer v_z search: grid points before refining [16]\n"
-      "      --vz-tol T           golden-section bracket at the end [m/s] [1e-6]\n",
+      "      --vz-tol T           golden-section bracket at the end, at least 1e-9 [m/s] [1e-6]\n",
       kTurns.names().c_str(), kLps.names().c_str(), kSolvers.names().c_str());
   cli::ThreadsOption::help(out);
   std::fprintf(out,

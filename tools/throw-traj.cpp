@@ -54,7 +54,7 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "      --samples FILE       samples throw,t,q1..,dq1..,ddq1..,gripper,phase at --rate [none]\n"
       "      --csv FILE           alias of --samples FILE\n"
       "      --format F           the samples as %s (JSON Lines: the CSV's names as keys) [csv]\n"
-      "      --rate HZ            sample rate, at most 100000; the release instant falls on a\n"
+      "      --rate HZ            sample rate, 100 to 100000; the release instant falls on a\n"
       "                           sample [1000]\n"
       "      --release-delay S    gripper open command S seconds before release, 0..10 [s] [0]\n"
       "      --no-cartesian-limit joint limits only (Cartesian peaks are still reported)\n"
@@ -97,7 +97,7 @@ int body(int argc, char** argv) {
                           {"roll", required_argument, kRoll}},
                          {&robot_opts, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); }, "i:");
 
-  std::string input, csv, qtext, dqtext, starttext, rate_text, delay_text;
+  std::string input, csv, qtext, dqtext, starttext, delay_text;
   long row = -1;
   double rate = 1000, delay = 0;
   bool cartesian = true, select = false, have_format = false;
@@ -113,10 +113,7 @@ int body(int argc, char** argv) {
       case kDq: dqtext = arg; break;
       case kStart: starttext = arg; break;
       case kCsv: csv = cli::output_path("--samples", arg); break;
-      case kRate:
-        rate = cli::parse_double("--rate", arg);
-        rate_text = arg;
-        break;
+      case kRate: rate = cli::parse_double("--rate", arg); break;
       case kDelay:
         delay = cli::parse_double("--release-delay", arg);
         delay_text = arg;
@@ -146,7 +143,7 @@ int body(int argc, char** argv) {
   const std::string& output = std_opts.output;
   const bool quiet = std_opts.quiet;
   if (row >= 0 && input.empty()) throw usage_error("--row needs -i FILE (see --help)");
-  if (!(rate > 0 && rate <= 100000)) throw usage_error("--rate: must be in (0, 100000] Hz, got " + rate_text);
+  tj::check_sample_rate(rate);
   if (!(delay >= 0 && delay <= 10)) throw usage_error("--release-delay: must be in [0, 10] s, got " + delay_text);
   if (output == "-" && csv == "-") throw usage_error("-o and --csv cannot both be '-' (stdout)");
   if (have_format && csv.empty()) throw usage_error("--format: has no effect without --samples FILE");

@@ -79,8 +79,9 @@ BottleState release_state(const FlipSolution& s) {
 
 void FlipOptions::validate() const {
   if (vz_grid < 2) throw ValueError("vz_grid", "outer v_z search needs at least 2 grid points, got " + std::to_string(vz_grid));
-  if (!(vz_tol > 0) || !std::isfinite(vz_tol))
-    throw ValueError("vz_tol", "v_z search tolerance must be > 0 [m/s], got " + fmt(vz_tol));
+  // a bracket narrower than a few rounding steps of v_z never shrinks below the tolerance
+  if (!(vz_tol >= 1e-9) || !std::isfinite(vz_tol))
+    throw ValueError("vz_tol", "v_z search tolerance must be >= 1e-9 [m/s], got " + fmt(vz_tol));
   if (!(cart_speed_max > 0))
     throw ValueError("cart_speed_max", "Cartesian speed limit must be > 0 [m/s], got " + fmt(cart_speed_max));
   if (!(cart_rot_speed_max > 0))

@@ -141,8 +141,9 @@ void check_scene(const SceneSpec& s) {
   require(s.object.hold_radius() < s.gripper.max_opening, "object_radius",
           "object radius must be < the gripper's opening per finger " + g6(s.gripper.max_opening) +
               " m (the open hand must let it go), got " + g6(s.object.hold_radius()) + " m");
-  require(positive(s.timestep) && s.timestep <= 0.01, "timestep",
-          "time step must be in (0, 0.01] [s], got " + g6(s.timestep));
+  // below 10 us a throw of a few seconds takes millions of steps per trial and gains nothing
+  require(s.timestep >= 1e-5 && s.timestep <= 0.01, "timestep",
+          "time step must be in [1e-5, 0.01] [s], got " + g6(s.timestep));
   require(positive(s.gripper.finger_speed), "finger_speed",
           "finger speed must be > 0 [m/s], got " + g6(s.gripper.finger_speed));
   require(positive(s.gravity), "gravity", "gravity must be > 0 [m/s^2], got " + g6(s.gravity));

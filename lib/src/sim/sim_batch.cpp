@@ -41,8 +41,10 @@ void check_batch_options(const BatchOptions& o) {
     throw ValueError("release_delay", "release delay must be in [-1, 1] [s], got " + format_double(o.release_delay));
   if (bad(o.gripper_delay) || o.gripper_delay > 1)
     throw ValueError("gripper_delay", "gripper delay must be in [0, 1] [s], got " + format_double(o.gripper_delay));
-  if (!(o.speed_scale > 0 && o.speed_scale <= 1.5))
-    throw ValueError("speed_scale", "playback rate must be in (0, 1.5], got " + format_double(o.speed_scale));
+  // a slower playback stretches the simulated time by 1 / speed_scale: 20 times at most
+  if (!(o.speed_scale >= 0.05 && o.speed_scale <= 1.5))
+    throw ValueError("speed_scale", "playback rate must be in [0.05, 1.5] [times the planned speed], got " +
+                                        format_double(o.speed_scale));
 }
 
 TrialSettings trial_settings(const BatchOptions& o, std::size_t index, int trial) {

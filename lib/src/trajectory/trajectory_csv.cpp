@@ -11,9 +11,16 @@
 
 namespace throwkit::trajectory {
 
+void check_sample_rate(double rate) {
+  if (!(rate >= kMinSampleRate && rate <= kMaxSampleRate))
+    throw ValueError("rate", "sample rate must be in [" + std::to_string(static_cast<long>(kMinSampleRate)) + ", " +
+                                 std::to_string(static_cast<long>(kMaxSampleRate)) + "] [Hz], got " +
+                                 format_double(rate));
+}
+
 void write_trajectory_csv(const std::string& path, const std::vector<TrajectoryRecord>& records, double rate,
                           RowFormat format) {
-  if (!(rate > 0) || !std::isfinite(rate)) throw ValueError("rate", "sample rate must be > 0 Hz, got " + format_double(rate));
+  check_sample_rate(rate);
   const int n = records.empty() ? 7 : records.front().tr.dof();
   std::vector<std::string> columns = {"throw", "t"};
   for (const char* g : {"q", "dq", "ddq"})

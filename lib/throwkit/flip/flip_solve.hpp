@@ -49,9 +49,9 @@ struct FlipOptions {
   bool point_mass = false;       //!< report's model: node 1 itself flies the parabola
   std::optional<BottleForce> release_force;  //!< --release-impulse: force in plane coordinates
   int vz_grid = 16;              //!< outer search grid points
-  double vz_tol = 1e-6;          //!< golden-section bracket at the end [m/s]
+  double vz_tol = 1e-6;          //!< golden-section bracket at the end, >= 1e-9 [m/s]
 
-  //! Throws ValueError naming the quantity (vz_grid < 2, vz_tol <= 0, caps <= 0, gravity <= 0,
+  //! Throws ValueError naming the quantity (vz_grid < 2, vz_tol < 1e-9, caps <= 0, gravity <= 0,
   //! the bottle's and the release force's values, ...).
   void validate() const;
   //! Height of node 1 (the gripped top) above the landing surface at touchdown with pitch

@@ -59,7 +59,7 @@ struct SceneSpec {
   BoxSpec box;
   GripperSpec gripper;
   ContactParams contact;
-  double timestep = 0.001;  //!< [s]
+  double timestep = 0.001;  //!< [s], in [1e-5, 0.01]
   double ground_z = 0;      //!< ground plane height [m] (default_ground_z)
   scene::Mount mount;       //!< what the robot stands on (a block from the ground to z = 0)
   double link_radius = scene::kDefaultLinkRadius;  //!< capsules of a URDF without collision shapes [m]

@@ -23,7 +23,7 @@ struct BatchOptions {
   uint64_t seed = 1;
   double release_delay = 0;    //!< the command goes this much before the trajectory's gripper time [s]
   double gripper_delay = 0;    //!< command -> fingers moving [s], >= 0
-  double speed_scale = 1;      //!< every release speed times this [-], > 0
+  double speed_scale = 1;      //!< every release speed times this [-], in [0.05, 1.5]
   int threads = 1;
   bool trace = false;          //!< keep every step's ball state
   std::size_t first_index = 0; //!< index of records[0] in its file (the `throw` column and the

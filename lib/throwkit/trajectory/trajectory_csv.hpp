@@ -10,6 +10,13 @@
 
 namespace throwkit::trajectory {
 
+//! Sample rates [Hz]: at least 100 Hz, so that rounding the release onto the grid moves it by at
+//! most 10 ms; at most 100 kHz, so that a throw of seconds stays a file of thousands of rows.
+constexpr double kMinSampleRate = 100, kMaxSampleRate = 100000;
+
+//! Throws ValueError("rate") unless kMinSampleRate <= rate <= kMaxSampleRate.
+void check_sample_rate(double rate);
+
 //! Writes every record sampled at `rate` [Hz] from t = 0 to the first sample at or after t_end,
 //! atomically to PATH ("-" = stdout). t_k = k / rate; the release falls on a sample when the
 //! planner's time grid was 1 / rate. gripper = 1 from the open command on, else 0; phase is
