@@ -76,6 +76,20 @@ for v in 1e-06 0.001 99 100001; do
     throw-traj --q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0 -o x.tkb --rate $v
 done
 expect 0 '' throw-traj --q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0 -q -o x.tkb --rate 100
+# A ball MuJoCo cannot compile is the flag's fault (2), not an internal failure with its text (4).
+for v in 1e-06 0.0009; do
+  expect 2 "throw-sim: --radius: object radius must be >= 0.001 \[m\], got $v" \
+    throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --radius $v
+done
+for v in 1e-300 1e-12 0.0009 11 1e+300; do
+  expect 2 "throw-sim: --mass: object mass must be in \[0.001, 10\] \[kg\], got $v" \
+    throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --mass $v
+done
+expect 0 '' throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --mass 0.001 -q -o s.csv
+expect 0 '' throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --mass 10 -q -o s.csv
+# the smallest ball is simulated (whether it stays in the box is MuJoCo's contact, not a bound)
+"$BIN/throw-sim" -i "$T/tr1.tkb" --target 0.75,0,0.05 --radius 0.001 -q -o "$T/s.csv" 2>"$T/err"; st=$?
+[ $st -le 1 ] || fail "throw-sim --radius 0.001: exit $st ($(cat "$T/err"))"
 
 # ---- 2. non-finite results are no success ------------------------------------------------------
 expect 2 'flip-solve: the result is not finite: ' flip-solve --q $Q --land-z -1e308 --no-cartesian-limit

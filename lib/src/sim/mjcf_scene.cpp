@@ -115,8 +115,12 @@ void require(bool ok, const char* field, const std::string& message) {
 void check_scene(const SceneSpec& s) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   if (s.object.kind == ObjectKind::ball) {
-    require(positive(s.object.radius), "object_radius", "object radius must be > 0 [m], got " + g6(s.object.radius));
-    require(positive(s.object.mass), "object_mass", "object mass must be > 0 [kg], got " + g6(s.object.mass));
+    // Below 1 mm or 1 g MuJoCo's compiler refuses the ball (its inertia 2/5 m r^2 under mjMINVAL);
+    // above 10 kg it is no ball an arm throws (Panda and FR3 carry 3 kg). The radius's upper
+    // bound is the open hand's, below.
+    require(s.object.radius >= 1e-3, "object_radius", "object radius must be >= 0.001 [m], got " + g6(s.object.radius));
+    require(s.object.mass >= 1e-3 && s.object.mass <= 10, "object_mass",
+            "object mass must be in [0.001, 10] [kg], got " + g6(s.object.mass));
     require(positive(s.box.size.x()) && positive(s.box.size.y()) && positive(s.box.size.z()), "box_size",
             "box size must be three lengths > 0 [m], got " + g6(s.box.size.x()) + "," + g6(s.box.size.y()) + "," +
                 g6(s.box.size.z()));

@@ -69,8 +69,9 @@ struct SceneSpec {
 
 //! Checks every value of `spec` (ValueError naming the quantity: object_radius, object_mass,
 //! box_size, timestep, friction, solref, solimp, condim, finger_speed, ground_z, gravity, bottle,
-//! bottle_axis, upright_tol); the object must fit the fully open gripper (hold radius <
-//! max_opening), a bottle's axis must be across the fingers' axis (TCP y).
+//! bottle_axis, upright_tol); a ball's radius is at least 1 mm and its mass 1 g to 10 kg, the
+//! object must fit the fully open gripper (hold radius < max_opening), a bottle's axis must be
+//! across the fingers' axis (TCP y).
 void check_scene(const SceneSpec& spec);
 
 //! The ground's default height (scene::default_ground_z).
