@@ -11,6 +11,7 @@ add_library(throwkit SHARED
   src/core/parse_number.cpp
   src/core/progress.cpp
   src/core/thread_pool.cpp
+  src/core/utf8.cpp
   # io
   src/io/array_rows.cpp
   src/io/atomic_file.cpp

@@ -158,6 +158,29 @@ rm -rf "$T/w"; mkdir "$T/w"; ln -s made.tkb "$T/w/link.tkb"
 "$BIN/brt-gen" -o "$T/w/link.tkb" --land-vr 0.2:0.5:1.95 -q 2>"$T/err" || fail "brt-gen through a dangling link: $(cat "$T/err")"
 [ -L "$T/w/link.tkb" ] && [ -s "$T/w/made.tkb" ] || fail "brt-gen replaced a dangling link instead of creating its target"
 
+# ---- output encoding (issue 28): what a file brings is shown, never obeyed ----------------------
+# A name (recorded in the file's `command` too) with C0 control bytes, bytes that are not UTF-8,
+# a C1 control, DEL, a backslash and a real "€": plain tk-info prints no control byte and valid
+# UTF-8 (the bytes as \xNN); --json is valid JSON in UTF-8 (stray bytes as U+FFFD, "€" kept).
+rm -rf "$T/enc"; mkdir "$T/enc"
+name=$'a\x01\x1b[31m\xff\xc3(\xc2\x9b\x7f\\z\xe2\x82\xacend.tkb'
+"$BIN/brt-gen" -q -o "$T/enc/$name" --land-vr 1 --land-vz -3 2>"$T/err" || fail "brt-gen to a crafted name: $(cat "$T/err")"
+"$BIN/tk-info" "$T/enc/$name" >"$T/info" 2>"$T/err" || fail "tk-info of a crafted name: $(cat "$T/err")"
+/usr/bin/python3 -c '
+import sys
+text = open(sys.argv[1], "rb").read().decode("utf-8")  # fails on bytes that are not UTF-8
+sys.exit(any((ord(c) < 0x20 and c != "\n") or 0x7f <= ord(c) < 0xa0 for c in text))' "$T/info" ||
+  fail "tk-info: control characters or bytes that are not UTF-8 in its text: $(cat -A "$T/info" | head -c 300)"
+[ "$(grep -cF 'a\x01\x1b[31m\xff\xc3(\xc2\x9b\x7f\\z€end.tkb' "$T/info")" -eq 2 ] ||
+  fail "tk-info: the name is not shown escaped in the file and command lines: $(grep -a 'file\|command' "$T/info")"
+"$BIN/tk-info" --json "$T/enc/$name" >"$T/json" 2>"$T/err" || fail "tk-info --json of a crafted name: $(cat "$T/err")"
+/usr/bin/python3 -c '
+import json, sys
+d = json.loads(open(sys.argv[1], "rb").read().decode("utf-8"))
+want = "a\x01\x1b[31m\ufffd\ufffd(\x9b\x7f\\z\u20acend.tkb"
+sys.exit(not (d["file"].endswith(want) and want in d["metadata"]["command"]))' "$T/json" ||
+  fail "tk-info --json: not valid UTF-8 JSON with the name's characters: $(cat -A "$T/json" | head -c 300)"
+
 # ---- 4. every fatal signal removes the temp file -------------------------------------------------
 # Job control on: without it, bash starts background jobs with INT and QUIT ignored.
 set -m

@@ -1,6 +1,6 @@
 // The pieces several areas share, each written once: the strict number parser, the thread
 // pool, number formatting, ballistic flight time, radial distance, the row writer, the output
-// pair, ValueError, the bracketed maximum search.
+// pair, ValueError, the bracketed maximum search, UTF-8 and JSON string escapes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,8 +16,10 @@
 #include "throwkit/core/format.hpp"
 #include "throwkit/core/parse_number.hpp"
 #include "throwkit/core/thread_pool.hpp"
+#include "throwkit/core/utf8.hpp"
 #include "throwkit/core/value_error.hpp"
 #include "throwkit/flight/flight_time.hpp"
+#include "throwkit/io/json_text.hpp"
 #include "throwkit/io/output_pair.hpp"
 #include "throwkit/io/row_writer.hpp"
 #include "throwkit/robot/radial_distance.hpp"
@@ -34,6 +36,23 @@ TEST(ParseNumber, StrictWholeTextFinite) {
   EXPECT_TRUE(parse_integer("-42", i));
   EXPECT_EQ(i, -42);
   for (const char* bad : {"", "1.5", "3x", "99999999999999999999"}) EXPECT_FALSE(parse_integer(bad, i)) << bad;
+}
+
+TEST(Utf8, WellFormedOnly) {
+  EXPECT_EQ(utf8_length("a", 0), 1u);
+  EXPECT_EQ(utf8_length("\xc3\xa9", 0), 2u);          // é
+  EXPECT_EQ(utf8_length("\xe2\x82\xac", 0), 3u);      // €
+  EXPECT_EQ(utf8_length("\xf0\x9f\x98\x80", 0), 4u);  // U+1F600
+  EXPECT_EQ(utf8_length("\xf4\x8f\xbf\xbf", 0), 4u);  // U+10FFFF
+  for (const char* bad : {"\x80", "\xff", "\xc3", "\xc3(", "\xc0\xaf", "\xe0\x80\xaf", "\xed\xa0\x80",
+                          "\xf0\x8f\xbf\xbf", "\xf4\x90\x80\x80", "\xe2\x82"})
+    EXPECT_EQ(utf8_length(bad, 0), 0u) << bad;
+}
+
+TEST(JsonString, EscapesControlsAndReplacesStrayBytes) {
+  EXPECT_EQ(json_string("a\"b\\c"), "\"a\\\"b\\\\c\"");
+  EXPECT_EQ(json_string("\x01\x1b\x7f"), "\"\\u0001\\u001b\\u007f\"");
+  EXPECT_EQ(json_string("\xff\xc3(\xe2\x82\xac"), "\"\\ufffd\\ufffd(\xe2\x82\xac\"");
 }
 
 TEST(ThreadPool, EveryIndexOnceAndErrorsPropagate) {

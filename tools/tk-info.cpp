@@ -9,6 +9,7 @@
 
 #include "cli/cli.hpp"
 #include "throwkit/core/error.hpp"
+#include "throwkit/core/utf8.hpp"
 #include "throwkit/io/header_json.hpp"
 #include "throwkit/io/tkb.hpp"
 
@@ -25,6 +26,7 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "print, per file, one line per item (greppable by the first word):\n"
       "  file, kind, version, size [bytes], checksum, meta KEY=VALUE, array NAME DTYPE [SHAPE]\n"
       "  [columns A,B,...]. A blank line separates files. FILE '-' reads standard input.\n"
+      "  Control characters and bytes that are not UTF-8 are shown as \\xNN, a backslash as \\\\.\n"
       "\n"
       "      --get KEY       print only the value of metadata KEY of the one FILE (exit 1, nothing\n"
       "                      printed, when the file has no such key, as `git config --get`)\n"
@@ -46,6 +48,33 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       out);
 }
 
+// Text from a file as a terminal gets it: control characters (C0, DEL, the C1 range U+0080 to
+// U+009F) and bytes that are not UTF-8 as \xNN, a backslash as \\, so that a crafted file can
+// neither drive the terminal nor break the one-item-per-line layout.
+std::string printable(const std::string& s) {
+  static const char hex[] = "0123456789abcdef";
+  std::string out;
+  for (size_t i = 0; i < s.size();) {
+    const auto u = static_cast<unsigned char>(s[i]);
+    const size_t n = throwkit::utf8_length(s, i);
+    const bool c1 = n == 2 && u == 0xc2 && static_cast<unsigned char>(s[i + 1]) < 0xa0;
+    if (u == '\\') {
+      out += "\\\\";
+    } else if (n == 0 || u < 0x20 || u == 0x7f || c1) {
+      for (size_t k = 0; k < (n ? n : 1); ++k) {
+        const auto b = static_cast<unsigned char>(s[i + k]);
+        out += "\\x";
+        out += hex[b >> 4];
+        out += hex[b & 15];
+      }
+    } else {
+      out.append(s, i, n);
+    }
+    i += n ? n : 1;
+  }
+  return out;
+}
+
 std::string shape_text(const std::vector<int64_t>& shape) {
   std::string s = "[";
   for (size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
@@ -53,18 +82,19 @@ std::string shape_text(const std::vector<int64_t>& shape) {
 }
 
 void print_text(const tkb::File& f) {
-  std::printf("file %s\n", f.path().c_str());
-  std::printf("kind %s\n", f.kind().c_str());
+  std::printf("file %s\n", printable(f.path()).c_str());
+  std::printf("kind %s\n", printable(f.kind()).c_str());
   std::printf("version %u.%u\n", static_cast<unsigned>(f.major()), static_cast<unsigned>(f.minor()));
   std::printf("size %llu\n", static_cast<unsigned long long>(f.size()));
   std::printf("checksum crc32c 0x%08x ok\n", static_cast<unsigned>(f.checksum()));
-  for (const auto& kv : f.metadata()) std::printf("meta %s=%s\n", kv.first.c_str(), kv.second.c_str());
+  for (const auto& kv : f.metadata())
+    std::printf("meta %s=%s\n", printable(kv.first).c_str(), printable(kv.second).c_str());
   for (const auto& a : f.arrays()) {
-    std::printf("array %s %s %s", a.name.c_str(), tkb::dtype_name(a.dtype), shape_text(a.shape).c_str());
+    std::printf("array %s %s %s", printable(a.name).c_str(), tkb::dtype_name(a.dtype), shape_text(a.shape).c_str());
     if (!a.columns.empty()) {
       std::string cols;
       for (const auto& c : a.columns) cols += (cols.empty() ? "" : ",") + c;
-      std::printf(" columns %s", cols.c_str());
+      std::printf(" columns %s", printable(cols).c_str());
     }
     std::printf("\n");
   }

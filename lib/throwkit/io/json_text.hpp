@@ -6,7 +6,8 @@
 
 namespace throwkit {
 
-//! `"..."` with quotes, backslashes and control bytes escaped.
+//! `"..."` with quotes, backslashes and control bytes (and DEL) escaped; a byte that is not
+//! part of well-formed UTF-8 becomes \ufffd (the replacement character).
 std::string json_string(const std::string& s);
 //! format_double(v) for a finite v, else `null`.
 std::string json_number(double v);
