@@ -59,7 +59,7 @@ status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --dq 0;  message hedgehog-build
 status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --joint-margin 2; message hedgehog-build "--joint-margin: "
 status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --lp x;  message hedgehog-build "--lp: 'x' is not one of pinv, full"
 status 2 hedgehog-build "${HH[@]}" -o "$W/x.tkb" --threads 0
-status 2 throw-sim "${TS[@]}" -o "$W/x.csv" --timestep 0;  message throw-sim "--timestep: time step must be in (0, 0.01] [s], got 0"
+status 2 throw-sim "${TS[@]}" -o "$W/x.csv" --timestep 0;  message throw-sim "--timestep: time step must be in [1e-5, 0.01] [s], got 0"
 status 2 throw-sim "${TS[@]}" -o "$W/x.csv" --target 0,0.05,0; message throw-sim "--box-size: "
 status 2 throw-sim "${TS[@]}" -o "$W/x.csv" --condim 2;    message throw-sim "--condim: contact dimensionality must be 1, 3, 4 or 6, got 2"
 status 2 flip-solve --q "$Q" -o "$W/x.csv" --gravity -1;  message flip-solve "--gravity: gravity must be > 0"
@@ -82,7 +82,7 @@ status 2 hedgehog-query "${HQ[@]}" --gamma-tol -1deg;    message hedgehog-query 
 status 2 hedgehog-query "${HQ[@]}" --match fastest;      message hedgehog-query "--match: 'fastest' is not one of iterative, sorted, vectorized, indexed"
 status 2 hedgehog-query "${HQ[@]}" --format xml;         message hedgehog-query "--format: 'xml' is not one of csv, jsonl"
 status 2 hedgehog-query --brt "$tmp/brt.tkb" --target 1,0,0; message hedgehog-query "missing --hedgehog FILE"
-status 2 throw-traj --q "$TQ" --dq "$TDQ" --rate 0;       message throw-traj "--rate: must be in (0, 100000] Hz, got 0"
+status 2 throw-traj --q "$TQ" --dq "$TDQ" --rate 0;       message throw-traj "--rate: sample rate must be in [100, 100000] [Hz], got 0"
 status 2 throw-traj --q "$TQ" --dq "$TDQ" --select fastest; message throw-traj "--select: 'fastest' is not a selection (duration)"
 status 2 throw-traj --q 0,2.0,0,-1.8,0,2.0,0.8 --dq "$TDQ"; message throw-traj "release joint position q2 = 2 rad is outside"
 status 2 throw-traj --q "$TQ";                            message throw-traj "--q needs --dq"
@@ -144,11 +144,28 @@ status 4 throw-traj --q "$TQ" --dq "$TDQ" -o "$W/no/dir/x.tkb"
 status 4 throw-traj --q "$TQ" --dq "$TDQ" --csv "$W/no/dir/x.csv"
 status 4 throw-sim "${TS[@]}" -o "$W/no/dir/x.csv"
 status 4 throw-sim "${TS[@]}" --trace "$W/no/dir/x.csv" -o "$W/x.csv"
+# full TOOL ARGS...: standard output on a full disk is exit 4 with exactly one stderr line (also
+# where the run alone would be 1: its rows never arrived).
+full() {
+  local tool=$1; shift
+  "$bin/$tool" "$@" >/dev/full 2>"$tmp/err"; local st=$?
+  [ $st -eq 4 ] || fail "$tool $* >/dev/full: exit $st, want 4"
+  [ "$(wc -l <"$tmp/err")" -eq 1 ] && grep -q "^$tool: " "$tmp/err" ||
+    fail "$tool $* >/dev/full: stderr is not one '$tool: ...' line: $(cat "$tmp/err")"
+}
 if [ -w /dev/full ]; then
-  "$bin/tk-info" "$tmp/brt.tkb" >/dev/full 2>"$tmp/err"; st=$?
-  [ $st -eq 4 ] || fail "tk-info >/dev/full: exit $st, want 4"
-  "$bin/tk-dump" "$tmp/brt.tkb" states >/dev/full 2>"$tmp/err"; st=$?
-  [ $st -eq 4 ] || fail "tk-dump >/dev/full: exit $st, want 4"
+  full tk-info "$tmp/brt.tkb"
+  full tk-info --json "$tmp/brt.tkb"
+  full tk-info --get gravity "$tmp/brt.tkb"
+  full tk-dump "$tmp/brt.tkb" states
+  full brt-gen -q -o - --land-vr 1 --land-vz -3
+  full bottle-sim --t-end 0.1 -q
+  full flip-solve --q "$Q" --no-cartesian-limit -q
+  full hedgehog-query "${HQ[@]}"
+  full hedgehog-query --hedgehog "$tmp/hh.tkb" --brt "$tmp/brt.tkb" --target 10,0,0 -q
+  full throw-traj --q "$TQ" --dq "$TDQ" -q --samples -
+  full throw-sim "${TS[@]}" -q
+  full tk-info --help
 fi
 
 # ---- 0 ----------------------------------------------------------------------------------------

@@ -54,6 +54,43 @@ st=$?
 [ $st -eq 0 ] || fail "bottle-sim streamed trajectory: exit $st ($(cat "$T/err"))"
 [ "$(wc -l <"$T/w/traj.csv")" -eq 100002 ] || fail "bottle-sim trajectory rows: $(wc -l <"$T/w/traj.csv")"
 
+# One value that would make a run endless or stretch its output (issue 28): a step, rate,
+# tolerance or scale outside its physical bounds is exit 2 naming the flag and the unit.
+"$BIN/throw-traj" --q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0 -q -o "$T/tr1.tkb" 2>"$T/err" ||
+  fail "throw-traj sample: $(cat "$T/err")"
+for v in 1e-300 9e-06 0.011; do
+  expect 2 "throw-sim: --timestep: time step must be in \[1e-5, 0.01\] \[s\], got $v" \
+    throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --timestep $v
+done
+for v in 1e-300 0.04; do
+  expect 2 "throw-sim: --speed-scale: playback rate must be in \[0.05, 1.5\] \[times the planned speed\], got $v" \
+    throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --speed-scale $v
+done
+expect 0 '' throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --timestep 1e-4 --speed-scale 0.05 -q -o s.csv
+for v in 1e-300 1e-10; do
+  expect 2 "flip-solve: --vz-tol: v_z search tolerance must be >= 1e-9 \[m/s\], got $v" flip-solve --q $Q --no-cartesian-limit --vz-tol $v
+done
+expect 0 '' flip-solve --q $Q --no-cartesian-limit --vz-tol 1e-9 -q
+for v in 1e-06 0.001 99 100001; do
+  expect 2 "throw-traj: --rate: sample rate must be in \[100, 100000\] \[Hz\], got $v" \
+    throw-traj --q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0 -o x.tkb --rate $v
+done
+expect 0 '' throw-traj --q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0 -q -o x.tkb --rate 100
+# A ball MuJoCo cannot compile is the flag's fault (2), not an internal failure with its text (4).
+for v in 1e-06 0.0009; do
+  expect 2 "throw-sim: --radius: object radius must be >= 0.001 \[m\], got $v" \
+    throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --radius $v
+done
+for v in 1e-300 1e-12 0.0009 11 1e+300; do
+  expect 2 "throw-sim: --mass: object mass must be in \[0.001, 10\] \[kg\], got $v" \
+    throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --mass $v
+done
+expect 0 '' throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --mass 0.001 -q -o s.csv
+expect 0 '' throw-sim -i "$T/tr1.tkb" --target 0.75,0,0.05 --mass 10 -q -o s.csv
+# the smallest ball is simulated (whether it stays in the box is MuJoCo's contact, not a bound)
+"$BIN/throw-sim" -i "$T/tr1.tkb" --target 0.75,0,0.05 --radius 0.001 -q -o "$T/s.csv" 2>"$T/err"; st=$?
+[ $st -le 1 ] || fail "throw-sim --radius 0.001: exit $st ($(cat "$T/err"))"
+
 # ---- 2. non-finite results are no success ------------------------------------------------------
 expect 2 'flip-solve: the result is not finite: ' flip-solve --q $Q --land-z -1e308 --no-cartesian-limit
 expect 2 'flip-solve: the result is not finite: ' flip-solve --q $Q --land-z -1e308
@@ -120,6 +157,29 @@ expect 2 'bottle-sim: --trajectory: empty file name' bottle-sim --trajectory ''
 rm -rf "$T/w"; mkdir "$T/w"; ln -s made.tkb "$T/w/link.tkb"
 "$BIN/brt-gen" -o "$T/w/link.tkb" --land-vr 0.2:0.5:1.95 -q 2>"$T/err" || fail "brt-gen through a dangling link: $(cat "$T/err")"
 [ -L "$T/w/link.tkb" ] && [ -s "$T/w/made.tkb" ] || fail "brt-gen replaced a dangling link instead of creating its target"
+
+# ---- output encoding (issue 28): what a file brings is shown, never obeyed ----------------------
+# A name (recorded in the file's `command` too) with C0 control bytes, bytes that are not UTF-8,
+# a C1 control, DEL, a backslash and a real "€": plain tk-info prints no control byte and valid
+# UTF-8 (the bytes as \xNN); --json is valid JSON in UTF-8 (stray bytes as U+FFFD, "€" kept).
+rm -rf "$T/enc"; mkdir "$T/enc"
+name=$'a\x01\x1b[31m\xff\xc3(\xc2\x9b\x7f\\z\xe2\x82\xacend.tkb'
+"$BIN/brt-gen" -q -o "$T/enc/$name" --land-vr 1 --land-vz -3 2>"$T/err" || fail "brt-gen to a crafted name: $(cat "$T/err")"
+"$BIN/tk-info" "$T/enc/$name" >"$T/info" 2>"$T/err" || fail "tk-info of a crafted name: $(cat "$T/err")"
+/usr/bin/python3 -c '
+import sys
+text = open(sys.argv[1], "rb").read().decode("utf-8")  # fails on bytes that are not UTF-8
+sys.exit(any((ord(c) < 0x20 and c != "\n") or 0x7f <= ord(c) < 0xa0 for c in text))' "$T/info" ||
+  fail "tk-info: control characters or bytes that are not UTF-8 in its text: $(cat -A "$T/info" | head -c 300)"
+[ "$(grep -cF 'a\x01\x1b[31m\xff\xc3(\xc2\x9b\x7f\\z€end.tkb' "$T/info")" -eq 2 ] ||
+  fail "tk-info: the name is not shown escaped in the file and command lines: $(grep -a 'file\|command' "$T/info")"
+"$BIN/tk-info" --json "$T/enc/$name" >"$T/json" 2>"$T/err" || fail "tk-info --json of a crafted name: $(cat "$T/err")"
+/usr/bin/python3 -c '
+import json, sys
+d = json.loads(open(sys.argv[1], "rb").read().decode("utf-8"))
+want = "a\x01\x1b[31m\ufffd\ufffd(\x9b\x7f\\z\u20acend.tkb"
+sys.exit(not (d["file"].endswith(want) and want in d["metadata"]["command"]))' "$T/json" ||
+  fail "tk-info --json: not valid UTF-8 JSON with the name's characters: $(cat -A "$T/json" | head -c 300)"
 
 # ---- 4. every fatal signal removes the temp file -------------------------------------------------
 # Job control on: without it, bash starts background jobs with INT and QUIT ignored.

@@ -59,7 +59,7 @@ struct SceneSpec {
   BoxSpec box;
   GripperSpec gripper;
   ContactParams contact;
-  double timestep = 0.001;  //!< [s]
+  double timestep = 0.001;  //!< [s], in [1e-5, 0.01]
   double ground_z = 0;      //!< ground plane height [m] (default_ground_z)
   scene::Mount mount;       //!< what the robot stands on (a block from the ground to z = 0)
   double link_radius = scene::kDefaultLinkRadius;  //!< capsules of a URDF without collision shapes [m]
@@ -69,8 +69,9 @@ struct SceneSpec {
 
 //! Checks every value of `spec` (ValueError naming the quantity: object_radius, object_mass,
 //! box_size, timestep, friction, solref, solimp, condim, finger_speed, ground_z, gravity, bottle,
-//! bottle_axis, upright_tol); the object must fit the fully open gripper (hold radius <
-//! max_opening), a bottle's axis must be across the fingers' axis (TCP y).
+//! bottle_axis, upright_tol); a ball's radius is at least 1 mm and its mass 1 g to 10 kg, the
+//! object must fit the fully open gripper (hold radius < max_opening), a bottle's axis must be
+//! across the fingers' axis (TCP y).
 void check_scene(const SceneSpec& spec);
 
 //! The ground's default height (scene::default_ground_z).
