@@ -52,10 +52,10 @@ report() {
   if [ -s "$name.plan.tkb" ]; then
     "$BIN/throw-sim" -i "$name.plan.tkb" -o "$name.sim.csv" 2>"$name.sim.err" || true
     cat "$name.sim.err"
-    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i; next }
+    [ -s "$name.sim.csv" ] && awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i; next }
       { n++; ib += $h["in_box"]; ac += $h["arm_contact"]; ha += $h["hit_arm"]; both += ($h["in_box"] == 1 && $h["arm_contact"] == 0) }
       END { printf "  simulated %d: in the box %d, arm contacts %d, ball touched the arm after release %d; in the box with no arm contact %d\n", n, ib, ac, ha, both }' \
-      "$name.sim.csv"
+      "$name.sim.csv" || true
     local g mx my
     g=$("$BIN/tk-info" --get ground_z "$name.plan.tkb")
     IFS=, read -r mx my < <("$BIN/tk-info" --get mount_size "$name.plan.tkb")

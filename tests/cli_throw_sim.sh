@@ -46,7 +46,12 @@ target=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) h[$i] = i; next }
             printf "%.9f %.9f %.9f", x + vx * t, y + vy * t, z - 0.3 }' "$T/p.csv")
 [ -n "$target" ] || fail "no planned release state in $(head -c 300 "$T/p.csv")"
 echo "$Q $DQ $target" | "$BIN/make_throwset" "$T/ts.tkb" || fail "make_throwset"
-"$BIN/throw-traj" -i "$T/ts.tkb" --no-cartesian-limit -o "$T/traj.tkb" -q || fail "throw-traj -i"
+# this box stands where the arm starts: throw-traj refuses the row naming the two bodies; planned
+# without the scene, MuJoCo sees the contact (below)
+"$BIN/throw-traj" -i "$T/ts.tkb" --no-cartesian-limit -o "$T/refused.tkb" 2>"$T/err"
+[ $? -eq 1 ] && grep -q "row 0: the arm's panda_link[0-9]#[0-9] within 0.02 m of box_wall_[xy][pn] at t = 0 s" "$T/err" ||
+  fail "throw-traj into a box on the start pose: $(cat "$T/err")"
+"$BIN/throw-traj" -i "$T/ts.tkb" --no-cartesian-limit --no-scene -o "$T/traj.tkb" -q || fail "throw-traj -i"
 
 # Into its box.
 run 0 -i "$T/traj.tkb" -o "$T/s.csv" --trace "$T/trace.csv"
@@ -94,7 +99,7 @@ cmp -s "$T/a.csv" "$T/c.csv" && fail "another seed: the same rows"
 # --throw K alone gives the same rows (index, trials) as throw K within the whole file.
 t2=$(echo "$target" | awk '{ printf "%.9f %.9f %.9f", $1 + 0.05, $2, $3 }')
 printf '%s\n%s\n' "$Q $DQ $target" "$Q $DQ $t2" | "$BIN/make_throwset" "$T/ts2.tkb" || fail "make_throwset 2"
-"$BIN/throw-traj" -i "$T/ts2.tkb" --no-cartesian-limit -o "$T/traj2.tkb" -q || fail "throw-traj -i ts2"
+"$BIN/throw-traj" -i "$T/ts2.tkb" --no-cartesian-limit --no-scene -o "$T/traj2.tkb" -q || fail "throw-traj -i ts2"
 "$BIN/throw-sim" -i "$T/traj2.tkb" --trials 2 --release-jitter 0.005 -q >"$T/all2.csv" || fail "throw-sim two throws"
 "$BIN/throw-sim" -i "$T/traj2.tkb" --trials 2 --release-jitter 0.005 -q --throw 1 >"$T/one2.csv" || fail "throw-sim --throw 1"
 [ "$(awk -F, '$1 == 1' "$T/all2.csv")" = "$(tail -n +2 "$T/one2.csv")" ] || fail "--throw 1 differs from throw 1 of the file"
@@ -110,7 +115,7 @@ one_line "box on the base" "--box-size: box of outer size"
 grep -q 'intersects the pedestal' "$T/err" || fail "box on base: $(cat "$T/err")"
 # In a batch, a throw whose own box cannot stand is skipped with its reason; the others run.
 { echo "$Q $DQ $target"; echo "$Q $DQ 0.05 0 0"; } | "$BIN/make_throwset" "$T/ts2.tkb" || fail "make_throwset 2"
-"$BIN/throw-traj" -i "$T/ts2.tkb" --no-cartesian-limit -o "$T/traj2.tkb" -q || fail "throw-traj -i ts2"
+"$BIN/throw-traj" -i "$T/ts2.tkb" --no-cartesian-limit --no-scene -o "$T/traj2.tkb" -q || fail "throw-traj -i ts2"
 run 0 -i "$T/traj2.tkb" -o "$T/s2.csv"
 grep -q '^throw-sim: throw 1 (row 1): skipped: box of outer size 0.29 x 0.29 m at target (0.05, 0, 0) intersects the pedestal' "$T/err" ||
   fail "skipped throw: $(cat "$T/err")"

@@ -91,7 +91,7 @@ ROWS
 "$BIN/make_throwset" "$T/ts.tkb" <"$T/rows.txt" || fail "make_throwset"
 run 0 -i "$T/ts.tkb" -o "$T/all.tkb" --csv "$T/all.csv"
 grep -q '^throw-traj: row 3: no feasible stop: braking joint 1 ' "$T/err" || fail "batch: row 3 not reported: $(cat "$T/err")"
-grep -q '4 trajectories of 5 release states (1 infeasible, 4 with the hand rolled, 0 drifting into the palm)' "$T/err" || fail "batch summary: $(tail -1 "$T/err")"
+grep -q '4 trajectories of 5 release states (1 infeasible, 0 of them blocked by the scene, 4 with the hand rolled, 0 drifting into the palm)' "$T/err" || fail "batch summary: $(tail -1 "$T/err")"
 # --roll: THROWSET rows get joint 7 turned at release (auto), and only joint 7; keep plans to q as given
 release_q() {  # release_q CSV THROW: q1..q7 of that throw's release sample
   awk -F, -v k="$2" '$1 == k && $25 == "release" { print $3, $4, $5, $6, $7, $8, $9 }' "$1"
@@ -100,7 +100,7 @@ r0=$(release_q "$T/all.csv" 0)
 [ "$(echo "$r0" | cut -d' ' -f1-6)" = "0 0.2 0 -1.8 0 2" ] || fail "rolled release: joints 1-6 moved: $r0"
 [ "$(echo "$r0" | cut -d' ' -f7)" != "0.8" ] || fail "rolled release: joint 7 not turned: $r0"
 run 0 -i "$T/ts.tkb" --roll keep --csv "$T/keep.csv"
-grep -q '4 trajectories of 5 release states (1 infeasible, 0 with the hand rolled, 0 drifting into the palm)' "$T/err" || fail "--roll keep: $(tail -1 "$T/err")"
+grep -q '4 trajectories of 5 release states (1 infeasible, 0 of them blocked by the scene, 0 with the hand rolled, 0 drifting into the palm)' "$T/err" || fail "--roll keep: $(tail -1 "$T/err")"
 [ "$(release_q "$T/keep.csv" 0)" = "0 0.2 0 -1.8 0 2 0.8" ] || fail "--roll keep: release $(release_q "$T/keep.csv" 0)"
 run 0 --q $Q --dq $DQ --roll drift --csv "$T/drift.csv" -q
 [ "$(release_q "$T/drift.csv" 0)" = "$r0" ] || fail "--q --roll drift: $(release_q "$T/drift.csv" 0), THROWSET row 0 $r0"
@@ -110,7 +110,7 @@ one_line_error "--roll sideways" "--roll: 'sideways' is not auto, drift or keep"
 "$BIN/tk-info" "$T/all.tkb" >"$T/info" 2>&1 || fail "tk-info all.tkb"
 grep -q 'count.*4' "$T/info" || fail "all.tkb count: $(grep count "$T/info")"
 run 0 -i "$T/ts.tkb" --select duration --csv "$T/sel.csv"
-grep -q '2 trajectories of 5 release states (1 infeasible, 4 with the hand rolled, 0 drifting into the palm), shortest approach per target' "$T/err" ||
+grep -q '2 trajectories of 5 release states (1 infeasible, 0 of them blocked by the scene, 4 with the hand rolled, 0 drifting into the palm), shortest approach per target' "$T/err" ||
   fail "select: $(tail -1 "$T/err")"
 [ "$(cut -d, -f1 "$T/sel.csv" | sed 1d | sort -u | wc -l)" -eq 2 ] || fail "select: CSV throws"
 run 0 -i "$T/ts.tkb" --row 2 -q --csv "$T/r2.csv"

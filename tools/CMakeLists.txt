@@ -2,7 +2,7 @@
 # The command-line layer (getopt wrapper, parsers, option groups) lives only here, in cli/.
 add_library(throwkit_cli STATIC cli/getopt.cpp cli/option_groups.cpp cli/option_parser.cpp cli/parse.cpp
             cli/run_tool.cpp cli/finite.cpp cli/streams.cpp cli/file_kinds.cpp
-            cli/row_formats.cpp)
+            cli/row_formats.cpp cli/scene_options.cpp)
 target_include_directories(throwkit_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(throwkit_cli PUBLIC throwkit PRIVATE throwkit_warnings)
 

@@ -2,8 +2,6 @@
 // or merges the shards of one build. Options -> lib (hedgehog_build, hedgehog_file) -> exit code.
 #include <getopt.h>
 
-#include <optional>
-
 #include <chrono>
 #include <set>
 #include <cstdio>
@@ -13,6 +11,7 @@
 #include "throwkit/io/atomic_file.hpp"
 #include "cli/streams.hpp"
 #include "cli/cli.hpp"
+#include "cli/scene_options.hpp"
 #include "throwkit/core/error.hpp"
 #include "throwkit/hedgehog/hedgehog_build.hpp"
 #include "throwkit/hedgehog/hedgehog_file.hpp"
@@ -30,7 +29,7 @@ const cli::Choices<SvJacobian> kSvJacobians({SvJacobian::full, SvJacobian::linea
 const cli::Choices<Binning> kBinnings({Binning::nearest, Binning::tolerance}, binning_name);
 const cli::Choices<HedgehogLp> kLps({HedgehogLp::pinv, HedgehogLp::full}, lp_name);
 
-void usage(FILE* out, const cli::OutputOptions& std_opts) {
+void usage(FILE* out, const cli::OutputOptions& std_opts, const cli::SceneOptions& scene_opts) {
   std::fprintf(out,
       "Usage: hedgehog-build [OPTIONS] -o OUT.tkb\n"
       "       hedgehog-build --merge A.tkb B.tkb ... -o OUT.tkb\n"
@@ -67,21 +66,16 @@ void usage(FILE* out, const cli::OutputOptions& std_opts) {
       "                          do not cap vmax at the profile's Cartesian speed [capped]\n"
       "      --keep K            best configurations kept per cell: more alternatives for the\n"
       "                          query and throw-plan [4]\n"
-      "Scene:\n"
-      "      --no-scene          keep configurations that touch the mount or the arm itself\n"
-      "                          (the report's hedgehog) [left out]\n"
-      "      --mount M           pedestal or table, the block under the base [pedestal]\n"
-      "      --pedestal-size X,Y the pedestal's extent [m] [0.5,0.5]\n"
-      "      --table-size X,Y    the table's extent [m] [1.2,0.8]\n"
-      "      --clearance M       distance a kept configuration keeps from the mount and\n"
-      "                          itself [m] [0.02]\n"
       "      --speed-limits M    stoppable: a meshed joint's speed is at most\n"
       "                          sqrt(2 ddq_max d), d the distance to its nearer position\n"
       "                          limit (the arm reaches and brakes from every stored speed;\n"
       "                          the profile's joint_acceleration_max); constant: dq_max,\n"
       "                          the report's model [stoppable]\n"
-      "Run:\n",
+      "Scene (configurations within the clearance of the mount, at any turn of joint 1, or of\n"
+      "the arm itself are left out):\n",
       kKinds.names().c_str(), kSvJacobians.names().c_str(), kBinnings.names().c_str(), kLps.names().c_str());
+  scene_opts.help(out);
+  std::fputs("Run:\n", out);
   cli::ThreadsOption::help(out);
   std::fprintf(out,
       "      --shard K/N         build only part K of N (1-based) of the mesh [1/1]\n"
@@ -106,13 +100,13 @@ GridAxis axis_of(const cli::Range& r) { return GridAxis{r.start, r.step, r.count
 
 enum Opt {
   kKind = 1000, kD, kZ, kPhi, kGamma, kDq, kMargin, kMeshJoints, kSvMin, kSvJacobian,
-  kBin, kTol, kLp, kNoCart, kKeep, kShard, kMerge, kMaxMem, kSpeedLimits, kNoScene, kMount, kPedestal,
-  kTable, kClearance
+  kBin, kTol, kLp, kNoCart, kKeep, kShard, kMerge, kMaxMem, kSpeedLimits
 };
 
 int body(int argc, char** argv) {
   cli::RobotOptions robot_opts;
   cli::ThreadsOption threads;
+  cli::SceneOptions scene_opts(false);
   cli::OutputOptions std_opts("output .tkb ('-' = stdout) [required]", "no progress bar or summary");
   cli::OptionParser args(
       "hedgehog-build",
@@ -126,10 +120,8 @@ int body(int argc, char** argv) {
        {"lp", required_argument, kLp},           {"no-cartesian-limit", no_argument, kNoCart},
        {"keep", required_argument, kKeep},       {"shard", required_argument, kShard},
        {"merge", no_argument, kMerge},           {"max-memory", required_argument, kMaxMem},
-       {"speed-limits", required_argument, kSpeedLimits}, {"no-scene", no_argument, kNoScene},
-       {"mount", required_argument, kMount},     {"pedestal-size", required_argument, kPedestal},
-       {"table-size", required_argument, kTable}, {"clearance", required_argument, kClearance}},
-      {&robot_opts, &threads, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); });
+       {"speed-limits", required_argument, kSpeedLimits}},
+      {&robot_opts, &scene_opts, &threads, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); });
 
   HedgehogOptions opt;
   // the tool's defaults (docs/hedgehog.md): speeds the arm can reach and brake from, the report's
@@ -138,7 +130,6 @@ int body(int argc, char** argv) {
   opt.bin = Binning::tolerance;
   opt.keep = 4;
   opt.scene = true;
-  std::optional<Eigen::Vector2d> pedestal, table;
   opt.grid.d = axis_of(cli::parse_range("--d", "0:0.05:1.2"));
   opt.grid.z = axis_of(cli::parse_range("--z", "0:0.05:1.2"));
   opt.grid.phi = axis_of(cli::parse_range("--phi", "-90:15:90deg", true));
@@ -169,22 +160,6 @@ int body(int argc, char** argv) {
       case kTol: opt.tol = cli::parse_double("--tol", arg); break;
       case kLp: opt.lp = kLps.parse("--lp", arg); break;
       case kNoCart: opt.cartesian_limit = false; break;
-      case kNoScene: opt.scene = false; break;
-      case kMount:
-        if (arg != "pedestal" && arg != "table") throw usage_error("--mount: '" + arg + "' is not one of pedestal, table");
-        opt.mount.kind = arg == "table" ? scene::MountKind::table : scene::MountKind::pedestal;
-        break;
-      case kPedestal: {
-        const std::vector<double> v = cli::parse_list("--pedestal-size", arg, 2);
-        pedestal = Eigen::Vector2d(v[0], v[1]);
-        break;
-      }
-      case kTable: {
-        const std::vector<double> v = cli::parse_list("--table-size", arg, 2);
-        table = Eigen::Vector2d(v[0], v[1]);
-        break;
-      }
-      case kClearance: opt.clearance = cli::parse_double("--clearance", arg); break;
       case kSpeedLimits:
         if (arg != "stoppable" && arg != "constant")
           throw usage_error("--speed-limits: '" + arg + "' is not one of stoppable, constant");
@@ -206,15 +181,12 @@ int body(int argc, char** argv) {
   }
   if (args.done()) return 0;
   opt.threads = threads.threads;
-  if (pedestal && opt.mount.kind != scene::MountKind::pedestal) throw usage_error("--pedestal-size: needs --mount pedestal");
-  if (table && opt.mount.kind != scene::MountKind::table) throw usage_error("--table-size: needs --mount table");
-  opt.mount.size = opt.mount.kind == scene::MountKind::table ? table.value_or(scene::kDefaultTableSize)
-                                                            : pedestal.value_or(Eigen::Vector2d(0.5, 0.5));
-  if (opt.scene) {
-    scene::Scene check;
-    check.mount = opt.mount;
-    check.clearance = opt.clearance;
-    scene::check_scene(check, 0);
+  {
+    const scene::Scene sc = scene_opts.scene();
+    opt.scene = scene_opts.enabled;
+    opt.mount = sc.mount;
+    opt.clearance = sc.clearance;
+    if (opt.scene) scene::check_scene(sc, 0);
   }
   const std::string& out = std_opts.output;
   const bool quiet = std_opts.quiet;
@@ -227,10 +199,7 @@ int body(int argc, char** argv) {
     const std::pair<int, const char*> built[] = {{kKind, "--kind"}, {kD, "--d"}, {kZ, "--z"}, {kPhi, "--phi"},
                                                  {kGamma, "--gamma"}, {kDq, "--dq"}, {kMargin, "--joint-margin"},
                                                  {kMeshJoints, "--mesh-joints"}, {kSvMin, "--sv-min"},
-                                                 {kShard, "--shard"}, {kSpeedLimits, "--speed-limits"},
-                                                 {kNoScene, "--no-scene"}, {kMount, "--mount"},
-                                                 {kPedestal, "--pedestal-size"}, {kTable, "--table-size"},
-                                                 {kClearance, "--clearance"}};
+                                                 {kShard, "--shard"}, {kSpeedLimits, "--speed-limits"}};
     for (const auto& [code, flag] : built)
       if (given.count(code)) throw usage_error(std::string(flag) + ": has no effect with --merge (the shards carry it)");
   }

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli/cli.hpp"
+#include "cli/scene_options.hpp"
 #include "cli/streams.hpp"
 #include "throwkit/brt/brt_file.hpp"
 #include "throwkit/core/error.hpp"
@@ -51,12 +52,11 @@ namespace tj = throwkit::trajectory;
 const cli::Choices<pl::Select> kSelects({pl::Select::first, pl::Select::duration}, pl::select_name);
 const cli::Choices<q::SpeedLimits> kSpeedLimits({q::SpeedLimits::stoppable, q::SpeedLimits::constant},
                                                 q::speed_limits_name);
-const cli::Choices<sc::MountKind> kMounts({sc::MountKind::pedestal, sc::MountKind::table}, sc::mount_kind_name);
 
 // Defaults shown in --help come from the same values the code uses.
 const pl::ThrowPlanOptions kDefaults;
 
-void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
+void usage(std::FILE* out, const cli::OutputOptions& std_opts, const cli::SceneOptions& scene_opts) {
   std::fputs(
       "Usage: throw-plan --hedgehog FILE --brt FILE [--target X,Y,Z ...] [options]\n"
       "Plans, for each box position, a throw the arm executes: the query's verified throws (the\n"
@@ -81,25 +81,10 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "                           them) or constant (the report's model) [stoppable]\n"
       "      --start LIST         start configuration, at rest [rad] [the ready pose\n"
       "                           0,-pi/4,0,-3pi/4,0,pi/2,pi/4 for 7 joints]\n"
-      "\n"
-      "Scene (docs/robot.md):\n"
-      "      --mount M            pedestal (a column under the base) or table (a wide top at z = 0\n"
-      "                           on which boxes stand) [pedestal]\n"
-      "      --pedestal-size X,Y  the pedestal's extent [m] [0.5,0.5]\n"
-      "      --table-size X,Y     the table's extent [m] [1.2,0.8]\n"
-      "      --ground-z Z         ground height [m] [0.1 m below the lowest box floor, at most 0]\n"
-      "      --box-size X,Y,H     inner box size; the floor is H below the target [0.25,0.25,0.15]\n"
-      "      --box-wall T         wall thickness [m] [0.02]\n"
-      "      --box-floor T        floor thickness [m] [0.1]\n"
-      "      --scene FILE         obstacle boxes, one a line: cx cy cz sx sy sz [name]\n"
-      "      --clearance M        distance the arm keeps from the scene and itself [m] [%g]\n"
-      "      --link-radius R      capsule radius along the links of a URDF without collision\n"
-      "                           shapes [m] [%g]\n"
-      "      --radius R           ball radius [m] [%g]\n"
-      "      --no-scene           no clearance checks (scene, self, the flying ball): to measure\n"
-      "                           what they cost; the throws may hit the pedestal\n",
-      kDefaults.max_candidates, kDefaults.keep, sc::kDefaultClearance, sc::kDefaultLinkRadius,
-      kDefaults.ball_radius);
+      "      --radius R           ball radius [m] [%g]\n",
+      kDefaults.max_candidates, kDefaults.keep, kDefaults.ball_radius);
+  std::fputs("\nScene (docs/robot.md):\n", out);
+  scene_opts.help(out);
   std::fputs("\nRobot:\n", out);
   cli::RobotOptions::help(out);
   std::fputs(
@@ -124,11 +109,6 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "Example:\n"
       "  throw-plan --hedgehog hh.tkb --brt brt.tkb --target 1.2,0.4,0 -o plan.tkb\n",
       out);
-}
-
-Eigen::Vector2d vec2(const std::string& flag, const std::string& text) {
-  const std::vector<double> v = cli::parse_list(flag, text, 2);
-  return {v[0], v[1]};
 }
 
 std::vector<std::string> row_columns(int n) {
@@ -161,11 +141,11 @@ std::vector<throwkit::Cell> row_cells(const q::TargetInput& in, const pl::Target
 }
 
 int body(int argc, char** argv) {
-  enum { kHh = 1000, kBrt, kTarget, kTargets, kMaxCand, kSelect, kKeep, kSpeeds, kStart, kMount, kPedestal,
-         kTable, kGround, kBox, kBoxWall, kBoxFloor, kScene, kClearance, kLinkRadius, kRadius, kThrowset,
-         kSamples, kPlan, kFormat, kNoScene };
+  enum { kHh = 1000, kBrt, kTarget, kTargets, kMaxCand, kSelect, kKeep, kSpeeds, kStart, kRadius, kThrowset,
+         kSamples, kPlan, kFormat };
   cli::RobotOptions robot_opts;
   cli::ThreadsOption threads_opt;
+  cli::SceneOptions scene_opts(true);
   cli::OutputOptions std_opts("the planned trajectories as a TRAJECTORY .tkb, the scene recorded:\n"
                               "                           throw-sim -i FILE needs nothing else [none]",
                               "no summary or progress on stderr");
@@ -175,24 +155,15 @@ int body(int argc, char** argv) {
        {"target", required_argument, kTarget},     {"targets", required_argument, kTargets},
        {"max-candidates", required_argument, kMaxCand}, {"select", required_argument, kSelect},
        {"keep", required_argument, kKeep},         {"speed-limits", required_argument, kSpeeds},
-       {"start", required_argument, kStart},       {"mount", required_argument, kMount},
-       {"pedestal-size", required_argument, kPedestal}, {"table-size", required_argument, kTable},
-       {"ground-z", required_argument, kGround},   {"box-size", required_argument, kBox},
-       {"box-wall", required_argument, kBoxWall},  {"box-floor", required_argument, kBoxFloor},
-       {"scene", required_argument, kScene},       {"clearance", required_argument, kClearance},
-       {"link-radius", required_argument, kLinkRadius}, {"radius", required_argument, kRadius},
+       {"start", required_argument, kStart},       {"radius", required_argument, kRadius},
        {"throwset", required_argument, kThrowset}, {"samples", required_argument, kSamples},
-       {"rows", required_argument, kPlan},         {"format", required_argument, kFormat},
-       {"no-scene", no_argument, kNoScene}},
-      {&robot_opts, &threads_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); });
+       {"rows", required_argument, kPlan},         {"format", required_argument, kFormat}},
+      {&robot_opts, &scene_opts, &threads_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); });
 
   pl::ThrowPlanOptions opt;
-  sc::Scene scene;
-  std::optional<Eigen::Vector2d> pedestal, table;
-  std::string hh_path, brt_path, targets_path, throwset, samples, rows_path = "-", scene_path, start_text;
+  std::string hh_path, brt_path, targets_path, throwset, samples, rows_path = "-", start_text;
   throwkit::RowFormat format = throwkit::RowFormat::csv;
   q::SpeedLimits speeds = q::SpeedLimits::stoppable;
-  double link_radius = sc::kDefaultLinkRadius;
   std::vector<q::TargetInput> inputs;
   int c;
   while ((c = args.next(argc, argv)) != -1) {
@@ -214,23 +185,6 @@ int body(int argc, char** argv) {
       case kKeep: opt.keep = static_cast<int>(cli::parse_int("--keep", arg, 1, 100000)); break;
       case kSpeeds: speeds = kSpeedLimits.parse("--speed-limits", arg); break;
       case kStart: start_text = arg; break;
-      case kMount: scene.mount.kind = kMounts.parse("--mount", arg); break;
-      case kPedestal: pedestal = vec2("--pedestal-size", arg); break;
-      case kTable: table = vec2("--table-size", arg); break;
-      case kGround: scene.ground_z = cli::parse_double("--ground-z", arg); break;
-      case kBox: {
-        const auto v = cli::parse_list("--box-size", arg, 3);
-        scene.box.size = Eigen::Vector3d(v[0], v[1], v[2]);
-        break;
-      }
-      case kBoxWall: scene.box.wall = cli::parse_double("--box-wall", arg); break;
-      case kBoxFloor: scene.box.floor = cli::parse_double("--box-floor", arg); break;
-      case kScene: scene_path = arg; break;
-      case kClearance: scene.clearance = cli::parse_double("--clearance", arg); break;
-      case kLinkRadius:
-        link_radius = cli::parse_double("--link-radius", arg);
-        if (!(link_radius > 0 && link_radius <= 1)) throw usage_error("--link-radius: must be in (0, 1] m, got " + arg);
-        break;
       case kRadius:
         opt.ball_radius = cli::parse_double("--radius", arg);
         if (!(opt.ball_radius >= 0.005 && opt.ball_radius <= 0.035))
@@ -240,7 +194,6 @@ int body(int argc, char** argv) {
       case kSamples: samples = cli::output_path("--samples", arg); break;
       case kPlan: rows_path = cli::output_path("--rows", arg); break;
       case kFormat: format = cli::row_formats().parse("--format", arg); break;
-      case kNoScene: opt.scene_checks = false; break;
     }
   }
   if (args.done()) return 0;
@@ -250,16 +203,15 @@ int body(int argc, char** argv) {
   const bool quiet = std_opts.quiet;
   if (hh_path.empty()) throw usage_error("missing --hedgehog FILE (see --help)");
   if (brt_path.empty()) throw usage_error("missing --brt FILE (see --help)");
-  if (pedestal && scene.mount.kind != sc::MountKind::pedestal) throw usage_error("--pedestal-size: needs --mount pedestal");
-  if (table && scene.mount.kind != sc::MountKind::table) throw usage_error("--table-size: needs --mount table");
-  scene.mount.size = scene.mount.kind == sc::MountKind::table ? table.value_or(sc::kDefaultTableSize)
-                                                             : pedestal.value_or(Eigen::Vector2d(0.5, 0.5));
+  sc::Scene scene = scene_opts.scene();
+  opt.scene_checks = scene_opts.enabled;
+  const std::string& scene_path = scene_opts.scene_file;
+  const double link_radius = scene_opts.link_radius;
   for (const auto& [flag, path] : {std::pair<const char*, const std::string*>{"-o", &output}, {"--throwset", &throwset},
                                    {"--samples", &samples}, {"-o", &plan_path}})
     if (!path->empty()) throwkit::require_writable_folder(*path);
   cli::refuse_binary_to_terminal("-o", plan_path, "a TRAJECTORY .tkb file");
   cli::refuse_binary_to_terminal("--throwset", throwset, "a THROWSET .tkb file");
-  if (!scene_path.empty()) scene.obstacles = sc::read_obstacles(scene_path);
 
   const throwkit::MappedHedgehog hh = throwkit::map_hedgehog(hh_path);
   const throwkit::brt::BrtFile brt = throwkit::brt::read_brt(brt_path);

@@ -5,16 +5,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/streams.hpp"
 #include "cli/cli.hpp"
+#include "cli/scene_options.hpp"
 #include "throwkit/core/error.hpp"
 #include "throwkit/core/progress.hpp"
 #include "throwkit/core/value_error.hpp"
 #include "throwkit/io/atomic_file.hpp"
+#include "throwkit/core/format.hpp"
 #include "throwkit/io/sha256.hpp"
+#include "throwkit/plan/throw_plan.hpp"
+#include "throwkit/scene/arm_shapes.hpp"
+#include "throwkit/scene/motion_clearance.hpp"
+#include "throwkit/scene/scene.hpp"
 #include "throwkit/robot/ready_pose.hpp"
 #include "throwkit/robot/revolute_chain.hpp"
 #include "throwkit/robot/robot.hpp"
@@ -33,7 +40,7 @@ using throwkit::usage_error;
 namespace cli = throwkit::cli;
 namespace tj = throwkit::trajectory;
 
-void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
+void usage(std::FILE* out, const cli::OutputOptions& std_opts, const cli::SceneOptions& scene_opts) {
   std::fputs(
       "Usage: throw-traj (-i FILE [--row K] | --q LIST --dq LIST) [-o FILE] [--csv FILE] [options]\n"
       "Plans, for each release state, a trajectory from a start configuration at rest to the\n"
@@ -66,6 +73,9 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "                           given; 'auto': drift for THROWSET rows, keep for --q and for\n"
       "                           FLIPSET rows (a flip is never rolled) [auto]\n",
       cli::row_formats().names().c_str());
+  std::fputs("Scene (docs/robot.md; a trajectory that comes within the clearance is refused, naming\n"
+             "the two bodies and the time):\n", out);
+  scene_opts.help(out);
   std_opts.help(out);
   std::fputs(
       "\n"
@@ -87,6 +97,7 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
 int body(int argc, char** argv) {
   enum { kRow = 1000, kQ, kDq, kStart, kCsv, kRate, kDelay, kNoCart, kSelect, kFormat, kRoll };
   cli::RobotOptions robot_opts;
+  cli::SceneOptions scene_opts(true);
   cli::OutputOptions std_opts("TRAJECTORY .tkb with every planned throw [none]", "no progress bar or per-throw lines on stderr");
   cli::OptionParser args("throw-traj",
                          {{"input", required_argument, 'i'}, {"row", required_argument, kRow},
@@ -96,7 +107,7 @@ int body(int argc, char** argv) {
                           {"rate", required_argument, kRate}, {"release-delay", required_argument, kDelay},
                           {"no-cartesian-limit", no_argument, kNoCart}, {"select", required_argument, kSelect},
                           {"roll", required_argument, kRoll}},
-                         {&robot_opts, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); }, "i:");
+                         {&robot_opts, &scene_opts, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); }, "i:");
 
   std::string input, csv, qtext, dqtext, starttext, delay_text;
   long row = -1;
@@ -181,8 +192,27 @@ int body(int argc, char** argv) {
   o.release_delay = delay;
   o.time_grid = 1 / rate;
   const throwkit::RevoluteChain chain = throwkit::RevoluteChain::from_kdl(robot.chain());
-  const tj::Planner planner(chain, tj::ArmLimits::from(robot, setup.profile), o);
-  long turned = 0, into_palm = 0;
+  const tj::ArmLimits arm_limits = tj::ArmLimits::from(robot, setup.profile);
+  const tj::Planner planner(chain, arm_limits, o);
+  // the scene: the ground below the lowest box of the rows unless given; the start must be clear
+  throwkit::scene::Scene scene = scene_opts.scene();
+  double lowest = 0;
+  for (const tj::ReleaseRow& r : rows)
+    if (std::isfinite(r.target.z())) lowest = std::min(lowest, r.target.z());
+  const double ground_z = std::isnan(scene.ground_z) ? throwkit::scene::default_ground_z(lowest, scene.box) : scene.ground_z;
+  std::optional<throwkit::scene::ClearanceChecker> checker;
+  if (scene_opts.enabled) {
+    throwkit::scene::check_scene(scene, ground_z);
+    throwkit::scene::ArmShapes shapes = throwkit::scene::ArmShapes::from_robot(robot, scene_opts.link_radius, 0.03);
+    shapes.set_reference(start, scene.clearance);
+    checker.emplace(shapes, arm_limits.ddq_max, scene.clearance);
+    const throwkit::scene::ClearanceResult at_start =
+        checker->check_pose(start.data(), throwkit::scene::mount_and_ground(scene, ground_z));
+    if (!at_start.ok)
+      throw usage_error("--start: the start pose puts " + at_start.a + " within " +
+                        throwkit::format_double(scene.clearance) + " m of " + at_start.b);
+  }
+  long turned = 0, into_palm = 0, blocked_rows = 0;
   std::vector<tj::TrajectoryRecord> recs;
   long failed = 0;
   // A bar with ETA on a terminal once a batch has taken a second; silent otherwise.
@@ -221,6 +251,20 @@ int body(int argc, char** argv) {
       ++failed;
       continue;
     }
+    if (checker) {
+      const std::vector<throwkit::scene::Aabb> world =
+          rec.target.allFinite() ? throwkit::scene::world_for(scene, rec.target, ground_z)
+                                 : throwkit::scene::mount_and_ground(scene, ground_z);
+      const std::string blocked = throwkit::plan::scene_violation(rec.tr, *checker, world);
+      if (!blocked.empty()) {
+        if (input.empty()) throw Error(Exit::no_solution, "the arm's " + blocked + " (the scene: docs/robot.md; --no-scene to plan without it)");
+        progress.finish();
+        std::fprintf(stderr, "throw-traj: row %ld: the arm's %s\n", r.row, blocked.c_str());
+        ++failed;
+        ++blocked_rows;
+        continue;
+      }
+    }
     recs.push_back(rec);
   }
   progress.finish();
@@ -242,18 +286,21 @@ int body(int argc, char** argv) {
   m.rate = rate;
   m.release_delay = delay;
   m.cartesian = cartesian;
+  if (checker) m.scene = throwkit::scene::SceneRecord{scene, ground_z};
   if (!output.empty()) tj::make_trajectory_writer(recs, m).write(output);
   if (!csv.empty()) tj::write_trajectory_csv(csv, recs, rate, format);
   if (!quiet)
-    std::fprintf(stderr, "throw-traj: %zu trajectories of %zu release states (%ld infeasible, %ld with the hand rolled, %ld drifting into the palm)%s\n",
-                 recs.size(), rows.size(), failed, turned, into_palm, select ? ", shortest approach per target" : "");
+    std::fprintf(stderr, "throw-traj: %zu trajectories of %zu release states (%ld infeasible, %ld of them blocked by the scene, %ld with the hand rolled, %ld drifting into the palm)%s\n",
+                 recs.size(), rows.size(), failed, blocked_rows, turned, into_palm, select ? ", shortest approach per target" : "");
   return 0;
 }
 
 // Library quantity -> the flag that sets it. The start and release states keep their own
 // messages (they name the joint); the time grid is 1 / --rate.
 const throwkit::cli::FieldFlags kFlags = {
-    {"release_delay", "--release-delay"}, {"rate", "--rate"}, {"time_grid", "--rate"}};
+    {"release_delay", "--release-delay"}, {"rate", "--rate"}, {"time_grid", "--rate"},
+    {"mount_size", "--pedestal-size"}, {"box_size", "--box-size"}, {"box_wall", "--box-wall"},
+    {"box_floor", "--box-floor"}, {"ground_z", "--ground-z"}, {"clearance", "--clearance"}, {"obstacle", "--scene"}};
 
 }  // namespace
 

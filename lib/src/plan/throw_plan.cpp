@@ -41,6 +41,16 @@ scene::MotionFn motion_of(const trajectory::ThrowTrajectory& tr) {
 
 }  // namespace
 
+std::string scene_violation(const trajectory::ThrowTrajectory& tr, const scene::ClearanceChecker& checker,
+                            const std::vector<scene::Aabb>& world, bool* self, double* min_gap) {
+  const scene::ClearanceResult arm = checker.check_arm(motion_of(tr), 0, tr.t_end, world, tr.t_release);
+  if (self) *self = arm.self;
+  if (min_gap) *min_gap = arm.min_gap;
+  if (arm.ok) return "";
+  return arm.a + " within " + g3(checker.clearance()) + " m of " + arm.b + " at t = " + g3(arm.t) + " s" +
+         (arm.unproved ? " (not proved clear)" : "");
+}
+
 const char* plan_status_name(PlanStatus s) {
   switch (s) {
     case PlanStatus::ok: return "ok";
@@ -159,11 +169,10 @@ TargetPlan ThrowPlanner::plan(const Eigen::Vector3d& target) {
       if (opt_.select == Select::first || static_cast<int>(out.planned.size()) >= opt_.keep) break;
       continue;
     }
-    const scene::ClearanceResult arm = checker_.check_arm(motion_of(p.tr), 0, p.tr.t_end, world, p.tr.t_release);
-    if (!arm.ok) {
-      refuse(arm.self ? Refusal::self : Refusal::scene,
-             arm.a + " within " + g3(checker_.clearance()) + " m of " + arm.b + " at t = " + g3(arm.t) + " s" +
-                 (arm.unproved ? " (not proved clear)" : ""));
+    bool self = false;
+    const std::string blocked = scene_violation(p.tr, checker_, world, &self, &p.min_clearance);
+    if (!blocked.empty()) {
+      refuse(self ? Refusal::self : Refusal::scene, blocked);
       continue;
     }
     const scene::ClearanceResult ball =
@@ -174,7 +183,6 @@ TargetPlan ThrowPlanner::plan(const Eigen::Vector3d& target) {
                                 g3(ball.t) + " s" + (ball.unproved ? " (not proved clear)" : ""));
       continue;
     }
-    p.min_clearance = arm.min_gap;
     p.ball_clearance = ball.min_gap;
     out.planned.push_back(std::move(p));
     if (opt_.select == Select::first || static_cast<int>(out.planned.size()) >= opt_.keep) break;

@@ -79,6 +79,12 @@ struct TargetPlan {
   std::vector<PlannedThrow> planned;  //!< the plan (one entry when ok)
 };
 
+//! The arm's clearance along a whole planned trajectory (the held ball until the release): empty
+//! when it holds, else why not ("panda_link4#0 within 0.02 m of pedestal at t = 1.2 s"); *self
+//! tells whether the two bodies are both the arm's, *min_gap gets the smallest gap at a node.
+std::string scene_violation(const trajectory::ThrowTrajectory& tr, const scene::ClearanceChecker& checker,
+                            const std::vector<scene::Aabb>& world, bool* self = nullptr, double* min_gap = nullptr);
+
 //! One planner per worker thread (it owns a query session). `query`, `planner`, `chain`,
 //! `checker` and `scene` must outlive it.
 class ThrowPlanner {
