@@ -83,6 +83,14 @@ run 0 "${H[@]}" --target 1,0.4,0 --target 0.8,-0.6,-0.5 --scene "$T/scene.txt" -
 [ "$(col "$T/out" status 1)" != ok ] || [ "$(col "$T/out" q1 1)" != "$(col "$T/rows.csv" q1 1)" ] ||
   fail "a lid over the box changed nothing"
 
+# An obstacle away from the throw: recorded in the plan, built by throw-sim (its geom in the
+# SIMRESULT's list), the throw still lands.
+printf -- '-1 -1 0.5 0.25 0.25 1 post\n' >"$T/post.txt"
+run 0 "${H[@]}" --target 1,0.4,0 --scene "$T/post.txt" -o "$T/post.tkb" -q
+"$BIN/tk-info" --get obstacle_boxes "$T/post.tkb" | grep -qx 'post:-1,-1,0.5,0.25,0.25,1' || fail "obstacle not recorded: $("$BIN/tk-info" --get obstacle_boxes "$T/post.tkb")"
+"$BIN/throw-sim" -i "$T/post.tkb" -o "$T/post_sim.tkb" -q || fail "throw-sim with an obstacle"
+"$BIN/tk-info" --get geoms "$T/post_sim.tkb" | tr , '\n' | grep -qx obstacle_post || fail "throw-sim did not build the obstacle"
+
 # Nothing planned: exit 1, the rows still written, no TRAJECTORY.
 run 1 "${H[@]}" --target 6,0,0 -o "$T/none.tkb"
 [ ! -e "$T/none.tkb" ] || fail "exit 1 left a TRAJECTORY"

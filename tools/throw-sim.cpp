@@ -302,6 +302,7 @@ int body(int argc, char** argv) {
   if (file.meta.scene && !flips) {
     const throwkit::scene::SceneRecord& rec = *file.meta.scene;
     spec.mount = rec.scene.mount;
+    spec.obstacles = rec.scene.obstacles;
     std::string overridden;
     if (!have_box) spec.box.size = rec.scene.box.size; else overridden += " --box-size";
     if (!have_wall) spec.box.wall = rec.scene.box.wall; else overridden += " --box-wall";
@@ -311,7 +312,8 @@ int body(int argc, char** argv) {
     scene_note = std::string("the scene recorded in ") + input + " (" + throwkit::scene::mount_kind_name(rec.scene.mount.kind) +
                  " " + throwkit::format_double(rec.scene.mount.size.x()) + " x " +
                  throwkit::format_double(rec.scene.mount.size.y()) + " m, ground z = " +
-                 throwkit::format_double(spec.ground_z) + " m)" + (overridden.empty() ? "" : ", overridden by" + overridden);
+                 throwkit::format_double(spec.ground_z) + " m, " + std::to_string(spec.obstacles.size()) + " obstacles)" +
+                 (overridden.empty() ? "" : ", overridden by" + overridden);
   }
   if (!have_ground && !flips) spec.ground_z = sim::default_ground_z(lowest, spec.box);
   sim::check_scene(spec);
@@ -370,6 +372,7 @@ int body(int argc, char** argv) {
       meta.flipset_sha256 = throwkit::sha256_file_hex(flipset);
     }
     meta.scene = spec;
+    meta.geoms = model.geom_names();
     meta.batch = bo;
     std::vector<long> rows;
     for (const sim::TrialResult& r : results) rows.push_back(record_of(r).row);

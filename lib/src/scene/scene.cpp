@@ -145,6 +145,8 @@ std::vector<Aabb> read_obstacles(const std::string& path) {
     a.lo = Eigen::Vector3d(v[0] - v[3] / 2, v[1] - v[4] / 2, v[2] - v[5] / 2);
     a.hi = Eigen::Vector3d(v[0] + v[3] / 2, v[1] + v[4] / 2, v[2] + v[5] / 2);
     a.name = w.size() == 7 ? w[6] : "obstacle" + std::to_string(out.size() + 1);
+    if (a.name.find_first_of(",;:\"") != std::string::npos)
+      throw file_error(path, "line " + std::to_string(no) + ": a name may not hold , ; : or \", got '" + a.name + "'");
     out.push_back(a);
   }
   return out;

@@ -39,7 +39,8 @@ std::vector<tkb::KeySpec> scene_keys() {
       {"box_wall", MetaType::real, "m", "target box wall thickness", Presence::optional},
       {"box_floor", MetaType::real, "m", "target box floor thickness", Presence::optional},
       {"clearance", MetaType::real, "m", "clearance the arm kept from the scene and itself", Presence::optional},
-      {"obstacles", MetaType::integer, "", "extra obstacle boxes planned around (not recorded here)",
+      {"obstacles", MetaType::integer, "", "extra obstacle boxes planned around", Presence::optional},
+      {"obstacle_boxes", MetaType::text, "m", "those boxes, `NAME:cx,cy,cz,sx,sy,sz` (centre and size) separated by `;`",
        Presence::optional},
   };
 }
@@ -54,6 +55,15 @@ void write_scene_meta(tkb::SchemaWriter& w, const SceneRecord& r) {
   w.set_meta("box_floor", s.box.floor);
   w.set_meta("clearance", s.clearance);
   w.set_meta("obstacles", static_cast<long>(s.obstacles.size()));
+  if (!s.obstacles.empty()) {
+    std::string text;
+    for (const Aabb& b : s.obstacles) {
+      const Eigen::Vector3d c = 0.5 * (b.lo + b.hi), d = b.hi - b.lo;
+      const double v[6] = {c.x(), c.y(), c.z(), d.x(), d.y(), d.z()};
+      text += (text.empty() ? "" : ";") + b.name + ":" + list(v, 6);
+    }
+    w.set_meta("obstacle_boxes", text);
+  }
 }
 
 std::optional<SceneRecord> read_scene_meta(const tkb::File& f) {
@@ -67,6 +77,27 @@ std::optional<SceneRecord> read_scene_meta(const tkb::File& f) {
   r.scene.box.wall = f.meta_double("box_wall");
   r.scene.box.floor = f.meta_double("box_floor");
   r.scene.clearance = f.meta_double("clearance");
+  const std::string boxes = f.meta("obstacle_boxes").value_or("");
+  for (size_t at = 0; !boxes.empty() && at <= boxes.size();) {
+    const size_t end = std::min(boxes.find(';', at), boxes.size());
+    const std::string item = boxes.substr(at, end - at);
+    const size_t colon = item.rfind(':');
+    double v[6];
+    bool ok = colon != std::string::npos && colon > 0;
+    size_t p = colon + 1;
+    for (int i = 0; ok && i < 6; ++i) {
+      const size_t comma = std::min(item.find(',', p), item.size());
+      ok = parse_finite(item.substr(p, comma - p), v[i]) && (i < 3 || v[i] > 0) && ((i == 5) == (comma == item.size()));
+      p = comma + 1;
+    }
+    if (!ok) throw file_error(f.path(), "metadata 'obstacle_boxes': '" + item + "' is not NAME:cx,cy,cz,sx,sy,sz");
+    Aabb b;
+    b.name = item.substr(0, colon);
+    b.lo = Eigen::Vector3d(v[0] - v[3] / 2, v[1] - v[4] / 2, v[2] - v[5] / 2);
+    b.hi = Eigen::Vector3d(v[0] + v[3] / 2, v[1] + v[4] / 2, v[2] + v[5] / 2);
+    r.scene.obstacles.push_back(b);
+    at = end + 1;
+  }
   try {
     check_scene(r.scene, r.ground_z);
   } catch (const Error& e) {

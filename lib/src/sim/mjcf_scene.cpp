@@ -173,6 +173,7 @@ void check_box_placement(const Eigen::Vector3d& t, const SceneSpec& spec) {
   scene::Scene world;
   world.mount = spec.mount;
   world.box = spec.box;
+  world.obstacles = spec.obstacles;
   scene::check_box_placement(t, world, spec.ground_z);
 }
 
@@ -204,6 +205,10 @@ std::string scene_mjcf(const RobotModel& robot, const SceneSpec& s, const Eigen:
   if (s.ground_z < 0) {
     const double mx = s.mount.size.x() / 2, my = s.mount.size.y() / 2, mz = -s.ground_z / 2;
     box_geom(o, "mount", 0, 0, -mz, mx, my, mz, kSceneryBits);
+  }
+  for (const scene::Aabb& b : s.obstacles) {
+    const Eigen::Vector3d mid = 0.5 * (b.lo + b.hi), half = 0.5 * (b.hi - b.lo);
+    box_geom(o, "obstacle_" + b.name, mid.x(), mid.y(), mid.z(), half.x(), half.y(), half.z(), kSceneryBits);
   }
 
   // the arm: one body per KDL segment, placed by the segment's frame at q = 0, the hinge through

@@ -83,8 +83,11 @@ SimModel::SimModel(const RobotModel& robot, const SceneSpec& spec, const Eigen::
   geom_role_[static_cast<std::size_t>(id_of(m_, mjOBJ_GEOM, "ground"))] = GeomRole::ground;
   const int mount = mj_name2id(m_, mjOBJ_GEOM, "mount");
   if (mount >= 0) geom_role_[static_cast<std::size_t>(mount)] = GeomRole::mount;
-  for (int g = 0; g < m_->ngeom; ++g)  // the planner's hand capsules: the scene writes them with contype 8
+  for (int g = 0; g < m_->ngeom; ++g) {  // the planner's hand capsules: the scene writes them with contype 8
     if (m_->geom_contype[g] == 8) geom_role_[static_cast<std::size_t>(g)] = GeomRole::hand_probe;
+    const char* name = mj_id2name(m_, mjOBJ_GEOM, g);
+    if (name && std::string(name).rfind("obstacle_", 0) == 0) geom_role_[static_cast<std::size_t>(g)] = GeomRole::obstacle;
+  }
   // the box geoms' centres relative to the target (as in scene_mjcf), set the same way for every
   // target so that a throw's result does not depend on where the model was compiled
   const double hx = spec.box.size.x() / 2, hy = spec.box.size.y() / 2, h = spec.box.size.z(), w = spec.box.wall;
@@ -97,6 +100,15 @@ SimModel::SimModel(const RobotModel& robot, const SceneSpec& spec, const Eigen::
     box_offset_[k] = offsets[k];
   }
   move_box(target);
+}
+
+std::vector<std::string> SimModel::geom_names() const {
+  std::vector<std::string> out;
+  for (int g = 0; g < m_->ngeom; ++g) {
+    const char* name = mj_id2name(m_, mjOBJ_GEOM, g);
+    out.push_back(name ? name : "geom" + std::to_string(g));
+  }
+  return out;
 }
 
 SimModel::SimModel(const SimModel& o)

@@ -33,6 +33,7 @@ tkb::SchemaWriter make_simresult_writer(const std::vector<TrialResult>& results,
   tkb::SchemaWriter w(simresult_schema());
   tkb::add_provenance(w, m.provenance);
   const SceneSpec& s = m.scene;
+  const bool ball = s.object.kind == ObjectKind::ball;
   const BatchOptions& b = m.batch;
   w.set_meta("trajectory", m.trajectory);
   w.set_meta("trajectory_sha256", m.trajectory_sha256);
@@ -43,7 +44,16 @@ tkb::SchemaWriter make_simresult_writer(const std::vector<TrialResult>& results,
   w.set_meta("timestep", s.timestep);
   w.set_meta("box_size", list(s.box.size));
   w.set_meta("ground_z", s.ground_z);
-  const bool ball = s.object.kind == ObjectKind::ball;
+  if (s.ground_z < 0 && ball) {
+    w.set_meta("mount", scene::mount_kind_name(s.mount.kind));
+    w.set_meta("mount_size", format_double(s.mount.size.x()) + "," + format_double(s.mount.size.y()));
+    w.set_meta("obstacles", static_cast<long>(s.obstacles.size()));
+  }
+  if (!m.geoms.empty()) {
+    std::string g;
+    for (const std::string& name : m.geoms) g += (g.empty() ? "" : ",") + name;
+    w.set_meta("geoms", g);
+  }
   const BottleParams& bp = s.object.bottle;
   w.set_meta("object", ball ? std::string("ball")
                             : "bottle m1=" + format_double(bp.m1) + " m2=" + format_double(bp.m2) + " length=" +

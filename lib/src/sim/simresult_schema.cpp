@@ -11,7 +11,7 @@ tkb::Schema make() {
   const std::vector<tkb::ArraySpec> arrays = {
       {"results", tkb::DType::f64, 2, "[N, 54]", {},
        "throw-sim's CSV columns (docs/sim.md), `first_hit` as a code (0 none, 1 box_floor, 2 box_wall, 3 "
-       "ground), `settled`, `in_box`, `breach`, `hit_arm`, `arm_contact` and `upright` as 0/1 (`upright` and "
+       "ground, 4 the mount or an obstacle), `settled`, `in_box`, `breach`, `hit_arm`, `arm_contact` and `upright` as 0/1 (`upright` and "
        "`tilt_deg` NaN for a ball), `arm_contact_geom1`/`2` as MuJoCo geom ids (-1: none; the CSV names them)",
        "", "one row per simulated trial, in (throw, trial) order"},
   };
@@ -24,6 +24,12 @@ tkb::Schema make() {
       {"flipset_sha256", MetaType::sha256, "", "bottle flips: SHA-256 of the FLIPSET", tkb::Presence::optional},
       {"box_size", MetaType::list, "m", "inner x, y size and depth of the box (a ball's scene; a bottle has none)"},
       {"ground_z", MetaType::real, "m", "ground plane height (a bottle's landing surface, the FLIPSET's land_z)"},
+      {"mount", MetaType::choice, "", "the block under the base (none when the ground is the base plane)",
+       tkb::Presence::optional, {"pedestal", "table"}},
+      {"mount_size", MetaType::list, "m", "x, y extent of the mount block", tkb::Presence::optional},
+      {"obstacles", MetaType::integer, "", "obstacle boxes in the scene", tkb::Presence::optional},
+      {"geoms", MetaType::text, "", "the MuJoCo geoms' names by id, comma-separated (`arm_contact_geom1`/`2` index it)",
+       tkb::Presence::optional},
       {"object", MetaType::text, "", "what was thrown: `ball`, or `bottle m1=... m2=... length=... height=... "
                                       "radius=...` [kg, m] (flip-solve's, from its FLIPSET)"},
       {"object_radius", MetaType::real, "m", "ball radius (a bottle: its radius)"},

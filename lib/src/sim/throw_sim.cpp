@@ -32,6 +32,7 @@ const char* first_hit_name(FirstHit h) {
     case FirstHit::box_floor: return "box_floor";
     case FirstHit::box_wall: return "box_wall";
     case FirstHit::ground: return "ground";
+    case FirstHit::scenery: return "mount_or_obstacle";
     case FirstHit::none: break;
   }
   return "none";
@@ -146,7 +147,8 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
       const GeomRole r2 = model_.geom_role_[static_cast<std::size_t>(con.geom2)];
       const auto armish = [](GeomRole r) { return r == GeomRole::arm || r == GeomRole::hand_probe; };
       const auto scenery = [](GeomRole r) {
-        return r == GeomRole::ground || r == GeomRole::mount || r == GeomRole::box_floor || r == GeomRole::box_wall;
+        return r == GeomRole::ground || r == GeomRole::mount || r == GeomRole::obstacle || r == GeomRole::box_floor ||
+               r == GeomRole::box_wall;
       };
       if ((armish(r1) && scenery(r2)) || (armish(r2) && scenery(r1))) {
         out.arm_contact = true;
@@ -228,9 +230,10 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
       if (other == GeomRole::arm) {
         arm_contact = true;
       } else if (out.first_hit == FirstHit::none) {
-        out.first_hit = other == GeomRole::box_floor ? FirstHit::box_floor
+        out.first_hit = other == GeomRole::box_floor  ? FirstHit::box_floor
                         : other == GeomRole::box_wall ? FirstHit::box_wall
-                                                      : FirstHit::ground;
+                        : other == GeomRole::ground   ? FirstHit::ground
+                                                      : FirstHit::scenery;
       }
       if (other == GeomRole::ground) ground_contact = true;
     }

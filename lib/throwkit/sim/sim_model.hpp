@@ -17,7 +17,7 @@ namespace throwkit::sim {
 
 //! What a geom is to the throw.
 //! arm: touches the object (and the scenery); hand_probe: the planner's hand capsules, scenery only.
-enum class GeomRole { object, arm, hand_probe, box_floor, box_wall, ground, mount };
+enum class GeomRole { object, arm, hand_probe, box_floor, box_wall, ground, mount, obstacle };
 
 //! Owns one mjModel. Immutable after construction except move_box(); copy it for another thread.
 class SimModel {
@@ -37,6 +37,8 @@ class SimModel {
   const SceneSpec& spec() const { return spec_; }
   const Eigen::Vector3d& target() const { return target_; }
   int dof() const { return static_cast<int>(arm_qpos_.size()); }
+  //! Every geom's name by id ("geomN" for an unnamed one).
+  std::vector<std::string> geom_names() const;
 
   std::vector<int> arm_qpos_, arm_dof_;  //!< qpos / qvel address of arm joint i
   int finger_qpos_[2] = {0, 0}, finger_dof_[2] = {0, 0};

@@ -14,6 +14,7 @@ namespace throwkit::sim {
 
 //! What a SIMRESULT file records of its run besides the rows.
 struct SimresultMeta {
+  std::vector<std::string> geoms;  //!< the model's geom names by id
   tkb::Provenance provenance;
   std::string trajectory, trajectory_sha256;
   std::string flipset, flipset_sha256;  //!< the FLIPSET of a bottle flip run ("" for a ball's)

@@ -46,7 +46,7 @@ struct StopRule {
 inline constexpr double kReleaseGap = 0.02;
 
 //! The first thing the ball touches after leaving the hand.
-enum class FirstHit { none = 0, box_floor = 1, box_wall = 2, ground = 3 };
+enum class FirstHit { none = 0, box_floor = 1, box_wall = 2, ground = 3, scenery = 4 };  //!< scenery: the mount or an obstacle
 const char* first_hit_name(FirstHit h);
 
 //! One sample of the object's path: the ball's centre or the bottle's centre of mass.
