@@ -91,6 +91,16 @@ run 0 "${H[@]}" --target 1,0.4,0 --scene "$T/post.txt" -o "$T/post.tkb" -q
 "$BIN/throw-sim" -i "$T/post.tkb" -o "$T/post_sim.tkb" -q || fail "throw-sim with an obstacle"
 "$BIN/tk-info" --get geoms "$T/post_sim.tkb" | tr , '\n' | grep -qx obstacle_post || fail "throw-sim did not build the obstacle"
 
+# A collision file: its shapes replace Franka's, recorded, and built by throw-sim under their names.
+printf 'panda_link4 capsule 0 0 -0.06 0 0 0.06 0.07\npanda_link6 sphere 0 0 0 0.06\n' >"$T/arm.collision"
+run 0 "${H[@]}" --target 1,0.4,0 --collision "$T/arm.collision" -o "$T/coll.tkb" -q
+"$BIN/tk-info" --get collision "$T/coll.tkb" | grep -q 'arm.collision$' || fail "collision file not recorded"
+"$BIN/throw-sim" -i "$T/coll.tkb" -o "$T/coll_sim.tkb" -q || fail "throw-sim with a collision file"
+"$BIN/tk-info" --get geoms "$T/coll_sim.tkb" | tr , '\n' | grep -qx 'panda_link4#0' || fail "throw-sim did not build the file's shapes"
+printf 'panda_link4 capsule 0 0 0 1\n' >"$T/bad.collision"
+run 3 "${H[@]}" --target 1,0.4,0 --collision "$T/bad.collision"
+one_line "collision file" ".*bad.collision: line 1"
+
 # Nothing planned: exit 1, the rows still written, no TRAJECTORY.
 run 1 "${H[@]}" --target 6,0,0 -o "$T/none.tkb"
 [ ! -e "$T/none.tkb" ] || fail "exit 1 left a TRAJECTORY"

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
 #include <string>
 
 #include "panda_ready.hpp"
+#include "throwkit/core/error.hpp"
 #include "throwkit/core/value_error.hpp"
 #include "throwkit/robot/revolute_chain.hpp"
 #include "throwkit/robot/robot.hpp"
@@ -233,4 +235,33 @@ TEST(Clearance, AViolationBetweenTwoSamplesIsFound) {
   EXPECT_NEAR(r.t, t_pass, 0.002);
   // 2 mm farther out it passes
   EXPECT_TRUE(checker.check_arm(motion, 0, 0.021, {post_at(hi + 0.003)}, INFINITY).ok);
+}
+
+TEST(ArmShapes, CollisionFileReplacesTheDefaults) {
+  const std::string path = ::testing::TempDir() + "/arm.collision";
+  {
+    std::ofstream f(path);
+    f << "# two shapes\npanda_link3 capsule 0 0 -0.2 0 0 -0.05 0.07\npanda_hand sphere 0 0 0.05 0.05 # the hand\n";
+  }
+  const std::vector<NamedCapsule> given = read_collision_file(path);
+  ASSERT_EQ(given.size(), 2u);
+  EXPECT_EQ(given[1].link, "panda_hand");
+  EXPECT_EQ(given[1].a, given[1].b);
+  const ArmShapes shapes = ArmShapes::from_robot(panda(), kDefaultLinkRadius, 0, given);
+  EXPECT_EQ(shapes.source(), ShapeSource::file);
+  EXPECT_EQ(shapes.shapes().front().name, "panda_link3#0");
+  EXPECT_DOUBLE_EQ(shapes.shapes().front().r, 0.07);
+  // a link off the chain, a malformed line: errors naming them
+  const std::string bad = ::testing::TempDir() + "/bad.collision";
+  {
+    std::ofstream f(bad);
+    f << "panda_link3 capsule 0 0 0 0 0 1 0.05\npanda_link4 cylinder 0 0 0 1\n";
+  }
+  try {
+    read_collision_file(bad);
+    ADD_FAILURE() << "a malformed line was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ArmShapes::from_robot(panda(), kDefaultLinkRadius, 0, {{"nowhere", {0, 0, 0}, {0, 0, 0}, 0.1}}), Error);
 }

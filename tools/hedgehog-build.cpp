@@ -186,6 +186,8 @@ int body(int argc, char** argv) {
     opt.scene = scene_opts.enabled;
     opt.mount = sc.mount;
     opt.clearance = sc.clearance;
+    opt.arm_shapes = scene_opts.collision_shapes();
+    opt.collision_file = scene_opts.collision_file;
     if (opt.scene) scene::check_scene(sc, 0);
   }
   const std::string& out = std_opts.output;

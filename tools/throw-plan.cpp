@@ -270,7 +270,8 @@ int body(int argc, char** argv) {
   popt.time_grid = 1e-3;
   const throwkit::RevoluteChain chain = throwkit::RevoluteChain::from_kdl(robot.chain());
   const tj::Planner planner(chain, arm, popt);
-  sc::ArmShapes shapes = sc::ArmShapes::from_robot(robot, link_radius, opt.ball_radius);
+  const std::vector<sc::NamedCapsule> given = scene_opts.collision_shapes();
+  sc::ArmShapes shapes = sc::ArmShapes::from_robot(robot, link_radius, opt.ball_radius, given);
   if (shapes.source() == sc::ShapeSource::link_segments && !quiet)
     std::fprintf(stderr, "throw-plan: warning: %s has no collision shapes: capsules of radius %g m along its links\n",
                  robot.urdf_path().c_str(), link_radius);
@@ -364,7 +365,8 @@ int body(int argc, char** argv) {
       tj::TrajectoryMeta m = tj::trajectory_meta_for(robot, rs.limits_path, "throw-plan", cli::command_line(argc, argv));
       m.rate = 1000;
       m.cartesian = true;
-      m.scene = sc::SceneRecord{scene, ground_z};
+      m.scene = sc::SceneRecord{scene, ground_z, scene_opts.collision_file,
+                                given.empty() ? "" : throwkit::sha256_file_hex(scene_opts.collision_file)};
       tj::make_trajectory_writer(recs, m).write(plan_path);
     }
     if (!samples.empty()) tj::write_trajectory_csv(samples, recs, 1000, format);

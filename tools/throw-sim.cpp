@@ -303,6 +303,13 @@ int body(int argc, char** argv) {
     const throwkit::scene::SceneRecord& rec = *file.meta.scene;
     spec.mount = rec.scene.mount;
     spec.obstacles = rec.scene.obstacles;
+    if (!rec.collision.empty()) {  // the arm's shapes it was planned with
+      const std::string sha = throwkit::sha256_file_hex(rec.collision);
+      if (sha != rec.collision_sha256)
+        throw throwkit::file_error(rec.collision, "SHA-256 " + sha.substr(0, 16) + "... differs from the " +
+                                                      rec.collision_sha256.substr(0, 16) + "... " + input + " was planned with");
+      spec.arm_shapes = throwkit::scene::read_collision_file(rec.collision);
+    }
     std::string overridden;
     if (!have_box) spec.box.size = rec.scene.box.size; else overridden += " --box-size";
     if (!have_wall) spec.box.wall = rec.scene.box.wall; else overridden += " --box-wall";

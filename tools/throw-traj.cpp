@@ -203,7 +203,8 @@ int body(int argc, char** argv) {
   std::optional<throwkit::scene::ClearanceChecker> checker;
   if (scene_opts.enabled) {
     throwkit::scene::check_scene(scene, ground_z);
-    throwkit::scene::ArmShapes shapes = throwkit::scene::ArmShapes::from_robot(robot, scene_opts.link_radius, 0.03);
+    throwkit::scene::ArmShapes shapes =
+        throwkit::scene::ArmShapes::from_robot(robot, scene_opts.link_radius, 0.03, scene_opts.collision_shapes());
     shapes.set_reference(start, scene.clearance);
     checker.emplace(shapes, arm_limits.ddq_max, scene.clearance);
     const throwkit::scene::ClearanceResult at_start =
@@ -286,7 +287,10 @@ int body(int argc, char** argv) {
   m.rate = rate;
   m.release_delay = delay;
   m.cartesian = cartesian;
-  if (checker) m.scene = throwkit::scene::SceneRecord{scene, ground_z};
+  if (checker)
+    m.scene = throwkit::scene::SceneRecord{
+        scene, ground_z, scene_opts.collision_file,
+        scene_opts.collision_file.empty() ? "" : throwkit::sha256_file_hex(scene_opts.collision_file)};
   if (!output.empty()) tj::make_trajectory_writer(recs, m).write(output);
   if (!csv.empty()) tj::write_trajectory_csv(csv, recs, rate, format);
   if (!quiet)

@@ -10,7 +10,7 @@ namespace {
 
 enum : int {
   kNoScene = OptionGroup::kGroupIds + 0x200, kMount, kPedestal, kTable, kClearance, kGround, kBox, kBoxWall,
-  kBoxFloor, kSceneFile, kLinkRadius
+  kBoxFloor, kSceneFile, kLinkRadius, kCollision
 };
 
 void line(std::FILE* out, const char* option, const std::string& what) {
@@ -27,7 +27,8 @@ Eigen::Vector2d vec2(const char* flag, const std::string& text) {
 std::vector<LongOption> SceneOptions::options() const {
   std::vector<LongOption> o = {{"no-scene", no_argument, kNoScene},        {"mount", required_argument, kMount},
                                {"pedestal-size", required_argument, kPedestal}, {"table-size", required_argument, kTable},
-                               {"clearance", required_argument, kClearance}};
+                               {"clearance", required_argument, kClearance},
+                               {"collision", required_argument, kCollision}};
   if (with_box_)
     for (const LongOption& b : std::vector<LongOption>{{"ground-z", required_argument, kGround},
                                                        {"box-size", required_argument, kBox},
@@ -58,6 +59,7 @@ void SceneOptions::parse(int id, const std::string& arg) {
     case kBoxWall: scene_.box.wall = parse_double("--box-wall", arg); break;
     case kBoxFloor: scene_.box.floor = parse_double("--box-floor", arg); break;
     case kSceneFile: scene_file = arg; break;
+    case kCollision: collision_file = arg; break;
     case kLinkRadius:
       link_radius = parse_double("--link-radius", arg);
       if (!(link_radius > 0 && link_radius <= 1)) throw usage_error("--link-radius: must be in (0, 1] m, got " + arg);
@@ -77,6 +79,9 @@ void SceneOptions::help(std::FILE* out) const {
                                          format_double(scene::kDefaultTableSize.y()) + "]");
   line(out, "      --clearance M", "distance the arm keeps from the scene and itself [m] [" +
                                       format_double(scene::kDefaultClearance) + "]");
+  line(out, "      --collision FILE", "the arm's collision shapes, one a line: LINK sphere x y z r or");
+  line(out, "", "LINK capsule ax ay az bx by bz r [m] in LINK's frame [the URDF's; Franka's");
+  line(out, "", "capsules for the Panda and FR3; capsules along the links]");
   if (!with_box_) return;
   line(out, "      --ground-z Z", "ground height [m] [0.1 m below the lowest box floor, at most 0]");
   line(out, "      --box-size X,Y,H", "inner box size; the floor is H below the target [0.25,0.25,0.15]");
@@ -85,6 +90,11 @@ void SceneOptions::help(std::FILE* out) const {
   line(out, "      --scene FILE", "obstacle boxes, one a line: cx cy cz sx sy sz [name]");
   line(out, "      --link-radius R", "capsule radius along the links of a URDF without collision shapes");
   line(out, "", "[m] [" + format_double(scene::kDefaultLinkRadius) + "]");
+}
+
+std::vector<scene::NamedCapsule> SceneOptions::collision_shapes() const {
+  if (collision_file.empty()) return {};
+  return scene::read_collision_file(collision_file);
 }
 
 scene::Scene SceneOptions::scene() const {

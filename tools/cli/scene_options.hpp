@@ -30,6 +30,9 @@ class SceneOptions : public OptionGroup {
   bool enabled = true;                       //!< false with --no-scene
   double link_radius = scene::kDefaultLinkRadius;
   std::string scene_file;                    //!< --scene FILE, "" when none
+  std::string collision_file;                //!< --collision FILE, "" when none
+  //! The collision file's shapes (none without --collision; exit 3 on a bad line).
+  std::vector<scene::NamedCapsule> collision_shapes() const;
 
  private:
   bool with_box_;

@@ -381,7 +381,7 @@ HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, c
   }
   s.mesh = JointMesh::make(s.selection, lim.q_min, lim.q_max, opt.dq, opt.joint_margin, s.joint_names);
   if (opt.scene) {
-    scene::ArmShapes shapes = scene::ArmShapes::from_robot(robot, scene::kDefaultLinkRadius, 0);
+    scene::ArmShapes shapes = scene::ArmShapes::from_robot(robot, scene::kDefaultLinkRadius, 0, opt.arm_shapes);
     shapes.set_reference(ready_pose(robot), opt.clearance);
     s.scene_check = std::make_shared<const scene::ClearanceChecker>(shapes, Eigen::VectorXd::Zero(robot.dof()),
                                                                     opt.clearance);

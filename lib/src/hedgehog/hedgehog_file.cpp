@@ -120,6 +120,10 @@ Metadata hedgehog_metadata(const HedgehogOptions& opt, const HedgehogSetup& setu
     add("mount", scene::mount_kind_name(opt.mount.kind));
     add("mount_size", format_double(opt.mount.size.x()) + "," + format_double(opt.mount.size.y()));
     add("clearance", format_double(opt.clearance));
+    if (!opt.collision_file.empty()) {
+      add("collision", opt.collision_file);
+      add("collision_sha256", sha256_file_hex(opt.collision_file));
+    }
   }
   add("joints", join(setup.joint_names, ","));
   std::vector<std::string> meshed, hold;

@@ -42,6 +42,8 @@ tkb::Schema make() {
        "the arm itself were left out; absent: every configuration was kept (`--no-scene`)", tkb::Presence::optional,
        {"pedestal", "table"}},
       {"mount_size", MetaType::list, "m", "x, y extent of the mount block", tkb::Presence::optional},
+      {"collision", MetaType::text, "", "the arm's collision file (docs/robot.md), path as given", tkb::Presence::optional},
+      {"collision_sha256", MetaType::sha256, "", "SHA-256 of that file", tkb::Presence::optional},
       {"clearance", MetaType::real, "m", "clearance of the configurations from the mount and the arm", tkb::Presence::optional},
       {"joints", MetaType::text, "", "chain joint names, comma-separated (the `n` columns)"},
       {"mesh_joints", MetaType::text, "", "meshed joints, comma-separated"},

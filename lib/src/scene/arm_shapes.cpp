@@ -3,11 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include <Eigen/Geometry>
 #include <kdl/frames.hpp>
 
 #include "throwkit/core/error.hpp"
+#include "throwkit/core/line_words.hpp"
+#include "throwkit/core/parse_number.hpp"
 #include "throwkit/robot/revolute_chain.hpp"
 
 namespace throwkit::scene {
@@ -98,11 +103,43 @@ const char* shape_source_name(ShapeSource s) {
     case ShapeSource::urdf: return "urdf";
     case ShapeSource::franka: return "franka";
     case ShapeSource::link_segments: return "link_segments";
+    case ShapeSource::file: return "file";
   }
   return "?";
 }
 
-ArmShapes ArmShapes::from_robot(const RobotModel& robot, double link_radius, double ball_radius) {
+std::vector<NamedCapsule> read_collision_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw file_error(path, "cannot open collision file");
+  std::vector<NamedCapsule> out;
+  std::string line;
+  for (long no = 1; std::getline(in, line); ++no) {
+    const std::vector<std::string> w = line_words(line);
+    if (w.empty()) continue;
+    const std::string where = "line " + std::to_string(no) + ": ";
+    const bool sphere = w.size() == 6 && w[1] == "sphere", capsule = w.size() == 9 && w[1] == "capsule";
+    if (!sphere && !capsule)
+      throw file_error(path, where + "want 'LINK sphere x y z r' or 'LINK capsule ax ay az bx by bz r'");
+    std::vector<double> v;
+    for (size_t i = 2; i < w.size(); ++i) {
+      double x = 0;
+      if (!parse_finite(w[i], x) || std::abs(x) > 10) throw file_error(path, where + "'" + w[i] + "' is not a length within 10 m");
+      v.push_back(x);
+    }
+    NamedCapsule c;
+    c.link = w[0];
+    c.a = Eigen::Vector3d(v[0], v[1], v[2]);
+    c.b = sphere ? c.a : Eigen::Vector3d(v[3], v[4], v[5]);
+    c.r = v.back();
+    if (!(c.r > 0)) throw file_error(path, where + "the radius must be > 0 m");
+    out.push_back(c);
+  }
+  if (out.empty()) throw file_error(path, "no collision shape in the file");
+  return out;
+}
+
+ArmShapes ArmShapes::from_robot(const RobotModel& robot, double link_radius, double ball_radius,
+                                const std::vector<NamedCapsule>& given) {
   ArmShapes out;
   out.dof_ = robot.dof();
   for (unsigned k = 0; k < robot.chain().getNrOfSegments(); ++k) {
@@ -130,7 +167,18 @@ ArmShapes ArmShapes::from_robot(const RobotModel& robot, double link_radius, dou
   const int tip = static_cast<int>(links.size()) - 1;
   bool any_urdf = false, franka = true, hand = false;
   for (const ChainLink& l : links) any_urdf = any_urdf || !l.collisions.empty();
-  if (any_urdf) {
+  if (!given.empty()) {
+    out.source_ = ShapeSource::file;
+    std::map<std::string, int> count;
+    for (const NamedCapsule& c : given) {
+      int link = -1;
+      for (size_t i = 0; i < links.size(); ++i)
+        if (links[i].name == c.link) link = static_cast<int>(i);
+      if (link < 0) throw input_error("collision shapes: link '" + c.link + "' is not on the chain " + links.front().name +
+                                      " -> " + links.back().name);
+      add(c.link + "#" + std::to_string(count[c.link]++), link, c.a, c.b, c.r);
+    }
+  } else if (any_urdf) {
     out.source_ = ShapeSource::urdf;
     for (size_t i = 0; i < links.size(); ++i)
       for (size_t k = 0; k < links[i].collisions.size(); ++k) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "throwkit/core/error.hpp"
+#include "throwkit/core/line_words.hpp"
 #include "throwkit/core/format.hpp"
 #include "throwkit/core/parse_number.hpp"
 #include "throwkit/core/value_error.hpp"
@@ -121,14 +122,8 @@ std::vector<Aabb> read_obstacles(const std::string& path) {
   if (!in) throw file_error(path, "cannot open scene file");
   std::vector<Aabb> out;
   std::string line;
-  long no = 0;
-  while (std::getline(in, line)) {
-    ++no;
-    const size_t hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    std::istringstream words(line);
-    std::vector<std::string> w;
-    for (std::string x; words >> x;) w.push_back(x);
+  for (long no = 1; std::getline(in, line); ++no) {
+    const std::vector<std::string> w = line_words(line);
     if (w.empty()) continue;
     if (w.size() != 6 && w.size() != 7)
       throw file_error(path, "line " + std::to_string(no) + ": want 'cx cy cz sx sy sz [name]', got " +

@@ -40,6 +40,8 @@ std::vector<tkb::KeySpec> scene_keys() {
       {"box_floor", MetaType::real, "m", "target box floor thickness", Presence::optional},
       {"clearance", MetaType::real, "m", "clearance the arm kept from the scene and itself", Presence::optional},
       {"obstacles", MetaType::integer, "", "extra obstacle boxes planned around", Presence::optional},
+      {"collision", MetaType::text, "", "the arm's collision file (docs/robot.md), path as given", Presence::optional},
+      {"collision_sha256", MetaType::sha256, "", "SHA-256 of that file", Presence::optional},
       {"obstacle_boxes", MetaType::text, "m", "those boxes, `NAME:cx,cy,cz,sx,sy,sz` (centre and size) separated by `;`",
        Presence::optional},
   };
@@ -55,6 +57,10 @@ void write_scene_meta(tkb::SchemaWriter& w, const SceneRecord& r) {
   w.set_meta("box_floor", s.box.floor);
   w.set_meta("clearance", s.clearance);
   w.set_meta("obstacles", static_cast<long>(s.obstacles.size()));
+  if (!r.collision.empty()) {
+    w.set_meta("collision", r.collision);
+    w.set_meta("collision_sha256", r.collision_sha256);
+  }
   if (!s.obstacles.empty()) {
     std::string text;
     for (const Aabb& b : s.obstacles) {
@@ -77,6 +83,8 @@ std::optional<SceneRecord> read_scene_meta(const tkb::File& f) {
   r.scene.box.wall = f.meta_double("box_wall");
   r.scene.box.floor = f.meta_double("box_floor");
   r.scene.clearance = f.meta_double("clearance");
+  r.collision = f.meta("collision").value_or("");
+  r.collision_sha256 = f.meta("collision_sha256").value_or("");
   const std::string boxes = f.meta("obstacle_boxes").value_or("");
   for (size_t at = 0; !boxes.empty() && at <= boxes.size();) {
     const size_t end = std::min(boxes.find(';', at), boxes.size());

@@ -216,7 +216,7 @@ std::string scene_mjcf(const RobotModel& robot, const SceneSpec& s, const Eigen:
   // shapes are the planner's (scene::ArmShapes)
   const KDL::Chain& chain = robot.chain();
   const unsigned n = chain.getNrOfSegments();
-  const scene::ArmShapes shapes = scene::ArmShapes::from_robot(robot, s.link_radius, 0);
+  const scene::ArmShapes shapes = scene::ArmShapes::from_robot(robot, s.link_radius, 0, s.arm_shapes);
   arm_geoms(o, shapes, -1);
   int joint = 0;
   for (unsigned i = 0; i < n; ++i) {

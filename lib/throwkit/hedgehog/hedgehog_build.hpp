@@ -57,6 +57,8 @@ struct HedgehogOptions {
   bool scene = false;
   scene::Mount mount;
   double clearance = scene::kDefaultClearance;
+  std::vector<scene::NamedCapsule> arm_shapes;  //!< from a collision file (none: the defaults)
+  std::string collision_file;                   //!< its path, recorded
   int keep = 1;                    //!< best configurations kept per cell (K)
   int threads = 0;                 //!< worker threads; 0 = all cores
   int shard = 1, shards = 1;       //!< build shard K of N (1-based), see mesh_shard.hpp

@@ -35,16 +35,31 @@ struct ArmShape {
 };
 
 //! Where the shapes came from.
-enum class ShapeSource { urdf, franka, link_segments };
+enum class ShapeSource { urdf, franka, link_segments, file };
+
+//! A capsule given for a link by name, in that link's frame (a collision file's line).
+struct NamedCapsule {
+  std::string link;
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+  double r = 0;
+};
+
+//! A collision file (docs/robot.md, "Collision shapes"): one shape a line, `LINK sphere x y z r`
+//! or `LINK capsule ax ay az bx by bz r` [m] in LINK's frame, '#' comments. A malformed line is
+//! input_error with its line number.
+std::vector<NamedCapsule> read_collision_file(const std::string& path);
 const char* shape_source_name(ShapeSource s);
 
 //! The shapes of one arm. Immutable; share between threads.
 class ArmShapes {
  public:
-  //! Shapes for `robot` as described above; `ball_radius` > 0 adds the held ball at the TCP.
+  //! Shapes for `robot` as described above; `ball_radius` > 0 adds the held ball at the TCP;
+  //! `given` (a collision file's shapes) replaces the URDF's and the defaults (a link not on the
+  //! chain's path is input_error naming it).
   //! A URDF mesh collision element is input_error naming the link and the mesh (meshes are not
   //! supported: replace it by primitives).
-  static ArmShapes from_robot(const RobotModel& robot, double link_radius, double ball_radius);
+  static ArmShapes from_robot(const RobotModel& robot, double link_radius, double ball_radius,
+                              const std::vector<NamedCapsule>& given = {});
 
   const std::vector<ArmShape>& shapes() const { return shapes_; }
   ShapeSource source() const { return source_; }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "throwkit/io/schema.hpp"
@@ -15,6 +16,7 @@ namespace throwkit::scene {
 struct SceneRecord {
   Scene scene;
   double ground_z = 0;  //!< [m]
+  std::string collision, collision_sha256;  //!< the arm's collision file, if one was given
 };
 
 //! The keys (all optional): mount, mount_size, ground_z, box_size, box_wall, box_floor,

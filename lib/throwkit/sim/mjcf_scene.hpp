@@ -63,6 +63,7 @@ struct SceneSpec {
   double ground_z = 0;      //!< ground plane height [m] (default_ground_z)
   scene::Mount mount;       //!< what the robot stands on (a block from the ground to z = 0)
   std::vector<scene::Aabb> obstacles;  //!< extra boxes (geoms obstacle_NAME)
+  std::vector<scene::NamedCapsule> arm_shapes;  //!< the arm's shapes from a collision file (none: the defaults)
   double link_radius = scene::kDefaultLinkRadius;  //!< capsules of a URDF without collision shapes [m]
   double gravity = 9.81;    //!< [m/s^2], downwards along -z
 };
