@@ -63,7 +63,7 @@ want="throw,row,trial,target_x,target_y,target_z,t_command,t_open,t_release_plan
 [ "$(col "$T/s.csv" arm_contact)" = 1 ] && [ "$(col "$T/s.csv" arm_contact_t)" = 0 ] &&
   [[ "$(col "$T/s.csv" arm_contact_geom1)" == panda_link*"#"* ]] && [[ "$(col "$T/s.csv" arm_contact_geom2)" == box_wall_* ]] ||
   fail "box on the start pose: no arm contact reported: $(cut -d, -f51- "$T/s.csv")"
-grep -q 'the arm touched the mount, the ground or the box' "$T/err" || fail "arm contact summary: $(cat "$T/err")"
+grep -q 'the arm touched the scenery or itself' "$T/err" || fail "arm contact summary: $(cat "$T/err")"
 # the first run's box, far away: no contact
 [ "$(col "$T/p.csv" arm_contact)" = 0 ] || fail "a box far away: arm contact $(cut -d, -f51- "$T/p.csv")"
 awk -v e="$(col "$T/s.csv" land_error)" 'BEGIN { exit !(e < 0.01) }' || fail "landing error $(col "$T/s.csv" land_error) m"

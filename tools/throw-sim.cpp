@@ -422,7 +422,7 @@ int body(int argc, char** argv) {
       std::fprintf(stderr, "throw-sim: in %ld trials the %s touched the arm again after the release (column hit_arm)\n",
                    s.hit_arm, flips ? "bottle" : "ball");
     if (s.arm_contact)
-      std::fprintf(stderr, "throw-sim: in %ld trials the arm touched the mount, the ground or the box (column arm_contact)\n",
+      std::fprintf(stderr, "throw-sim: in %ld trials the arm touched the scenery or itself (column arm_contact)\n",
                    s.arm_contact);
     if (s.breached)
       std::fprintf(stderr,

@@ -9,6 +9,7 @@
 
 #include "throwkit/core/format.hpp"
 #include "throwkit/core/value_error.hpp"
+#include "throwkit/robot/ready_pose.hpp"
 #include "throwkit/scene/arm_shapes.hpp"
 
 namespace throwkit::sim {
@@ -247,7 +248,19 @@ std::string scene_mjcf(const RobotModel& robot, const SceneSpec& s, const Eigen:
   } else {
     bottle_body(o, s.object);
   }
-  o << "</body>\n</worldbody>\n</mujoco>\n";
+  o << "</body>\n</worldbody>\n";
+  // self collision: the pairs the planner checks (shapes of joints at least 3 apart, apart at the
+  // ready pose), as explicit pairs (contype/conaffinity keep every other arm geom apart)
+  scene::ArmShapes paired = shapes;
+  paired.set_reference(ready_pose(robot), 0);
+  if (!paired.self_pairs().empty()) {
+    o << "<contact>\n";
+    for (const auto& [i, j] : paired.self_pairs())
+      o << "<pair geom1=\"" << paired.shapes()[static_cast<size_t>(i)].name << "\" geom2=\""
+        << paired.shapes()[static_cast<size_t>(j)].name << "\"/>\n";
+    o << "</contact>\n";
+  }
+  o << "</mujoco>\n";
   return o.str();
 }
 

@@ -150,7 +150,7 @@ ThrowOutcome ThrowSimulator::run(const trajectory::ThrowTrajectory& tr, const Ei
         return r == GeomRole::ground || r == GeomRole::mount || r == GeomRole::obstacle || r == GeomRole::box_floor ||
                r == GeomRole::box_wall;
       };
-      if ((armish(r1) && scenery(r2)) || (armish(r2) && scenery(r1))) {
+      if ((armish(r1) && (scenery(r2) || armish(r2))) || (armish(r2) && scenery(r1))) {
         out.arm_contact = true;
         out.t_arm_contact = t;
         out.arm_contact_geom[0] = armish(r1) ? con.geom1 : con.geom2;

@@ -97,7 +97,8 @@ struct ThrowOutcome {
   //! onto the robot); t_hit_arm: the first such contact [s] (NaN without one).
   bool hit_arm = false;
   double t_hit_arm = std::numeric_limits<double>::quiet_NaN();
-  //! An arm shape (link capsule, gripper geom or hand capsule) touched the mount, the ground or the
+  //! An arm shape (link capsule, gripper geom or hand capsule) touched the mount, the ground, an
+  //! obstacle, another arm shape (the planner's self pairs) or the
   //! box at some step of the whole trajectory (a kinematic playback cannot be pushed away: a
   //! failure, not a deflection); the first such contact's time [s] and MuJoCo geom ids (-1: none).
   bool arm_contact = false;
