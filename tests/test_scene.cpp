@@ -173,6 +173,12 @@ TEST(SceneBoxes, PlacementRefusesBoxesOnThePedestalAndBase) {
   EXPECT_NO_THROW(check_box_placement({0.8, 0, -0.1}, s, ground));
   EXPECT_NO_THROW(check_box_placement({0.35, 0.35, 0.5}, s, ground));         // above the pedestal, off the base
   EXPECT_THROW(check_box_placement({0.8, 0, -0.5}, s, -0.3), ValueError);    // below the ground
+  // on a table, boxes stand on its top: one below z = 0 is refused even beyond the table
+  Scene table = s;
+  table.mount.kind = MountKind::table;
+  table.mount.size = kDefaultTableSize;
+  EXPECT_THROW(check_box_placement({2.0, 0, -0.1}, table, ground), ValueError);
+  EXPECT_NO_THROW(check_box_placement({0.9, 0, 0.25}, table, ground));
   // the world holds the pedestal, the ground and five box parts
   EXPECT_EQ(world_for(s, {1, 0, 0}, ground).size(), 7u);
 }

@@ -113,6 +113,8 @@ void check_box_placement(const Eigen::Vector3d& t, const Scene& s, double ground
     throw ValueError("box_size", where + " intersects the robot base (radius " + g6(kBaseRadius) + " m about x = y = 0)");
   for (const Aabb& o : s.obstacles)
     if (overlap(outer, o)) throw ValueError("box_size", where + " intersects obstacle '" + o.name + "'");
+  if (s.mount.kind == MountKind::table && outer.lo.z() < 0)
+    throw ValueError("box_size", where + " reaches below the table top (z = 0), on which boxes stand");
   if (outer.lo.z() < ground_z)
     throw ValueError("ground_z", where + " reaches below the ground at z = " + g6(ground_z) + " m");
 }

@@ -70,7 +70,8 @@ std::vector<Aabb> box_parts(const Eigen::Vector3d& target, const TargetBox& box)
 std::vector<Aabb> world_for(const Scene& scene, const Eigen::Vector3d& target, double ground_z);
 
 //! A box at `target` must stand clear of the robot: not intersecting the mount block, the base
-//! (kBaseRadius about the base axis above z = 0) or an obstacle, its floor above the ground.
+//! (kBaseRadius about the base axis above z = 0) or an obstacle, its floor above the ground (with a
+//! table mount: at or above the table top z = 0, on which boxes stand).
 //! ValueError "box_size" (or "ground_z") naming the box, the target and what it meets.
 void check_box_placement(const Eigen::Vector3d& target, const Scene& scene, double ground_z);
 
