@@ -129,6 +129,8 @@ run 3 --hedgehog "$T/brt.tkb" --brt "$T/brt.tkb" --target 1,0.4,0
 one_line "a BRT as hedgehog" ""
 run 2 "${H[@]}" --target 1,0.4,0 --start 0,0,0,0,0,0,0
 one_line "start outside the limits" ""
+run 2 "${H[@]}" --target 1,0.4,0 --start 0,1.5,0,-2.5,0,3.5,0
+one_line "start against the pedestal" "--start: the start pose puts panda_link6#0 within 0.02 m of pedestal"
 
 [ $fails -eq 0 ] || { echo "$fails failure(s)"; exit 1; }
 echo "cli_throw_plan: OK"

@@ -261,7 +261,7 @@ int body(int argc, char** argv) {
   double lowest = 0;
   for (const q::TargetInput& in : inputs)
     if (in.error.empty() && std::isfinite(in.target.z())) lowest = std::min(lowest, in.target.z());
-  const double ground_z = std::isnan(scene.ground_z) ? sc::default_ground_z(lowest, scene.box) : scene.ground_z;
+  const double ground_z = sc::run_ground_z(scene, lowest);
   sc::check_scene(scene, ground_z);
 
   // the arm: limits, planner, shapes; the start must be inside the limits and clear of the scene
@@ -271,23 +271,12 @@ int body(int argc, char** argv) {
   const throwkit::RevoluteChain chain = throwkit::RevoluteChain::from_kdl(robot.chain());
   const tj::Planner planner(chain, arm, popt);
   const std::vector<sc::NamedCapsule> given = scene_opts.collision_shapes();
-  sc::ArmShapes shapes = sc::ArmShapes::from_robot(robot, link_radius, opt.ball_radius, given);
-  if (shapes.source() == sc::ShapeSource::link_segments && !quiet)
+  const sc::ClearanceChecker checker =
+      sc::ClearanceChecker::for_arm(robot, link_radius, opt.ball_radius, given, start, scene.clearance, arm.ddq_max);
+  if (checker.shapes().source() == sc::ShapeSource::link_segments && !quiet)
     std::fprintf(stderr, "throw-plan: warning: %s has no collision shapes: capsules of radius %g m along its links\n",
                  robot.urdf_path().c_str(), link_radius);
-  shapes.set_reference(start, scene.clearance);
-  const sc::ClearanceChecker checker(shapes, arm.ddq_max, scene.clearance);
-  {
-    const auto rest = [&](double, double* qq, double* dq) {
-      for (int i = 0; i < n; ++i) {
-        qq[i] = start(i);
-        dq[i] = 0;
-      }
-    };
-    const sc::ClearanceResult r = checker.check_arm(rest, 0, 0, sc::mount_and_ground(scene, ground_z), 0);
-    if (!r.ok) throw usage_error("--start: the start pose puts " + r.a + " within " + throwkit::format_double(scene.clearance) +
-                                 " m of " + r.b);
-  }
+  sc::require_clear_start(checker, start, sc::mount_and_ground(scene, ground_z));
   opt.gravity = brt.gravity;
 
   const q::ThrowLimits lim = q::query_limits(hh.meta, rs, speeds);
@@ -311,9 +300,7 @@ int body(int argc, char** argv) {
     pl::TargetPlan& p = plans[static_cast<size_t>(i)];
     if (!in.error.empty()) {
       p.status = pl::PlanStatus::invalid;
-      p.reason = "line " + std::to_string(in.line) + ": " + in.error;
-      for (char& ch : p.reason)
-        if (ch == ',' || ch == '"') ch = ';';
+      p.reason = pl::cell_text("line " + std::to_string(in.line) + ": " + in.error);
     } else {
       p = planners[static_cast<size_t>(worker)].plan(in.target);
     }
@@ -394,7 +381,7 @@ int body(int argc, char** argv) {
 const throwkit::cli::FieldFlags kFlags = {
     {"mount_size", "--pedestal-size"}, {"box_size", "--box-size"}, {"box_wall", "--box-wall"},
     {"box_floor", "--box-floor"},      {"ground_z", "--ground-z"}, {"clearance", "--clearance"},
-    {"obstacle", "--scene"}};
+    {"obstacle", "--scene"},           {"start_clearance", "--start"}};
 
 }  // namespace
 

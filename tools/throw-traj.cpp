@@ -199,19 +199,15 @@ int body(int argc, char** argv) {
   double lowest = 0;
   for (const tj::ReleaseRow& r : rows)
     if (std::isfinite(r.target.z())) lowest = std::min(lowest, r.target.z());
-  const double ground_z = std::isnan(scene.ground_z) ? throwkit::scene::default_ground_z(lowest, scene.box) : scene.ground_z;
+  const double ground_z = throwkit::scene::run_ground_z(scene, lowest);
   std::optional<throwkit::scene::ClearanceChecker> checker;
   if (scene_opts.enabled) {
     throwkit::scene::check_scene(scene, ground_z);
-    throwkit::scene::ArmShapes shapes =
-        throwkit::scene::ArmShapes::from_robot(robot, scene_opts.link_radius, 0.03, scene_opts.collision_shapes());
-    shapes.set_reference(start, scene.clearance);
-    checker.emplace(shapes, arm_limits.ddq_max, scene.clearance);
-    const throwkit::scene::ClearanceResult at_start =
-        checker->check_pose(start.data(), throwkit::scene::mount_and_ground(scene, ground_z));
-    if (!at_start.ok)
-      throw usage_error("--start: the start pose puts " + at_start.a + " within " +
-                        throwkit::format_double(scene.clearance) + " m of " + at_start.b);
+    checker.emplace(throwkit::scene::ClearanceChecker::for_arm(robot, scene_opts.link_radius,
+                                                               throwkit::scene::kDefaultBallRadius,
+                                                               scene_opts.collision_shapes(), start, scene.clearance,
+                                                               arm_limits.ddq_max));
+    throwkit::scene::require_clear_start(*checker, start, throwkit::scene::mount_and_ground(scene, ground_z));
   }
   long turned = 0, into_palm = 0, blocked_rows = 0;
   std::vector<tj::TrajectoryRecord> recs;
@@ -304,7 +300,8 @@ int body(int argc, char** argv) {
 const throwkit::cli::FieldFlags kFlags = {
     {"release_delay", "--release-delay"}, {"rate", "--rate"}, {"time_grid", "--rate"},
     {"mount_size", "--pedestal-size"}, {"box_size", "--box-size"}, {"box_wall", "--box-wall"},
-    {"box_floor", "--box-floor"}, {"ground_z", "--ground-z"}, {"clearance", "--clearance"}, {"obstacle", "--scene"}};
+    {"box_floor", "--box-floor"}, {"ground_z", "--ground-z"}, {"clearance", "--clearance"}, {"obstacle", "--scene"},
+    {"start_clearance", "--start"}};
 
 }  // namespace
 

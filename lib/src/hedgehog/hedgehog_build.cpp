@@ -381,10 +381,10 @@ HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, c
   }
   s.mesh = JointMesh::make(s.selection, lim.q_min, lim.q_max, opt.dq, opt.joint_margin, s.joint_names);
   if (opt.scene) {
-    scene::ArmShapes shapes = scene::ArmShapes::from_robot(robot, scene::kDefaultLinkRadius, 0, opt.arm_shapes);
-    shapes.set_reference(ready_pose(robot), opt.clearance);
-    s.scene_check = std::make_shared<const scene::ClearanceChecker>(shapes, Eigen::VectorXd::Zero(robot.dof()),
-                                                                    opt.clearance);
+    // configurations at rest: no acceleration bound enters
+    s.scene_check = std::make_shared<const scene::ClearanceChecker>(scene::ClearanceChecker::for_arm(
+        robot, scene::kDefaultLinkRadius, 0, opt.arm_shapes, ready_pose(robot), opt.clearance,
+        Eigen::VectorXd::Zero(robot.dof())));
     // the block at any turn of joint 1 lies in the square of its diagonal; it reaches far down
     scene::Scene world;
     world.mount = opt.mount;

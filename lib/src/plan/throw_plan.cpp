@@ -15,13 +15,6 @@ namespace throwkit::plan {
 
 namespace {
 
-// A reason goes into a CSV cell: no commas or quotes.
-std::string cell_text(std::string s) {
-  for (char& ch : s)
-    if (ch == ',' || ch == '"' || ch == '\n') ch = ch == ',' ? ';' : ' ';
-  return s;
-}
-
 std::string g3(double v) { return format_printf("%.3g", v); }
 
 // The trajectory planner says no in words; the words name the limit.
@@ -49,6 +42,12 @@ std::string scene_violation(const trajectory::ThrowTrajectory& tr, const scene::
   if (arm.ok) return "";
   return arm.a + " within " + g3(checker.clearance()) + " m of " + arm.b + " at t = " + g3(arm.t) + " s" +
          (arm.unproved ? " (not proved clear)" : "");
+}
+
+std::string cell_text(std::string s) {
+  for (char& ch : s)
+    if (ch == ',' || ch == '"' || ch == '\n') ch = ch == ',' ? ';' : ' ';
+  return s;
 }
 
 const char* plan_status_name(PlanStatus s) {

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <utility>
 
+#include "throwkit/core/format.hpp"
+#include "throwkit/core/value_error.hpp"
+
 namespace throwkit::scene {
 
 namespace {
@@ -13,6 +16,15 @@ namespace {
 constexpr double kMinStep = 1e-6;
 // Boxes farther than this beyond the clearance are bounded, not measured exactly.
 constexpr double kExactWithin = 0.1;
+
+// Where a check stands: the closest pair at instant t.
+void note(ClearanceResult& r, double t, const std::string& a, const std::string& b, bool self, double gap) {
+  r.t = t;
+  r.a = a;
+  r.b = b;
+  r.self = self;
+  r.min_gap = gap;
+}
 
 }  // namespace
 
@@ -24,6 +36,21 @@ double step_within(double slack, double A, double B) {
 
 ClearanceChecker::ClearanceChecker(const ArmShapes& shapes, Eigen::VectorXd ddq_max, double clearance)
     : shapes_(shapes), ddq_max_(std::move(ddq_max)), clearance_(clearance) {}
+
+ClearanceChecker ClearanceChecker::for_arm(const RobotModel& robot, double link_radius, double ball_radius,
+                                           const std::vector<NamedCapsule>& given, const Eigen::VectorXd& reference,
+                                           double clearance, Eigen::VectorXd ddq_max) {
+  ArmShapes shapes = ArmShapes::from_robot(robot, link_radius, ball_radius, given);
+  shapes.set_reference(reference, clearance);
+  return ClearanceChecker(shapes, std::move(ddq_max), clearance);
+}
+
+void require_clear_start(const ClearanceChecker& checker, const Eigen::VectorXd& start, const std::vector<Aabb>& world) {
+  const ClearanceResult r = checker.check_pose(start.data(), world);
+  if (!r.ok)
+    throw ValueError("start_clearance", "the start pose puts " + r.a + " within " + format_double(checker.clearance()) +
+                                            " m of " + r.b);
+}
 
 void ClearanceChecker::speed_bound(const double* dq, double& A, double& B) const {
   A = B = 0;
@@ -75,20 +102,9 @@ ClearanceResult ClearanceChecker::check_arm(const MotionFn& motion, double t0, d
       }
       slack = std::min(slack, (g - c) / 2);  // both shapes move
     }
-    if (node_min < res.min_gap) {
-      res.min_gap = node_min;
-      res.t = t;
-      res.a = a;
-      res.b = b;
-      res.self = self;
-    }
+    if (node_min < res.min_gap || slack < 0) note(res, t, a, b, self, node_min);
     if (slack < 0) {
       res.ok = false;
-      res.t = t;
-      res.a = a;
-      res.b = b;
-      res.self = self;
-      res.min_gap = node_min;
       return res;
     }
     if (t >= t1) return res;
@@ -98,9 +114,7 @@ ClearanceResult ClearanceChecker::check_arm(const MotionFn& motion, double t0, d
     if (h < kMinStep || res.nodes >= max_nodes_) {
       res.ok = false;
       res.unproved = true;
-      res.t = t;
-      res.a = a;
-      res.b = b;
+      note(res, t, a, b, res.self, res.min_gap);
       return res;
     }
     t = std::min(t + h, t1);
@@ -164,18 +178,10 @@ ClearanceResult ClearanceChecker::check_ball(const MotionFn& motion, double t_re
       slack = std::min(slack, g);
     }
     if (!cleared && near_min >= c) cleared = true;
-    if (node_min < res.min_gap) {
-      res.min_gap = node_min;
-      res.t = t;
-      res.a = a;
-      res.b = "ball";
-    }
+    if (node_min < res.min_gap) note(res, t, a, "ball", false, node_min);
     if (slack < 0 || (!cleared && s > clear_within)) {
       res.ok = false;
-      res.t = t;
-      res.a = slack < 0 ? a : "the hand";
-      res.b = "ball";
-      if (slack >= 0) res.min_gap = near_min;
+      note(res, t, slack < 0 ? a : "the hand", "ball", false, slack < 0 ? res.min_gap : near_min);
       return res;
     }
     if (t >= t_land) return res;
@@ -189,9 +195,7 @@ ClearanceResult ClearanceChecker::check_ball(const MotionFn& motion, double t_re
     if (h < kMinStep || res.nodes >= max_nodes_) {
       res.ok = false;
       res.unproved = true;
-      res.t = t;
-      res.a = a;
-      res.b = "ball";
+      note(res, t, a, "ball", false, res.min_gap);
       return res;
     }
     t = std::min(t + h, t_land);

@@ -32,6 +32,10 @@ double default_ground_z(double lowest_target_z, const TargetBox& box) {
   return std::min(lowest_target_z - box.size.z() - box.floor - 0.1, 0.0);
 }
 
+double run_ground_z(const Scene& s, double lowest_target_z) {
+  return std::isnan(s.ground_z) ? default_ground_z(std::min(lowest_target_z, 0.0), s.box) : s.ground_z;
+}
+
 void check_scene(const Scene& s, double ground_z) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   if (!(positive(s.mount.size.x()) && positive(s.mount.size.y()) && s.mount.size.maxCoeff() <= 100))

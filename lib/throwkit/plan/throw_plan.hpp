@@ -51,7 +51,7 @@ struct ThrowPlanOptions {
   int max_candidates = 16;   //!< trajectory attempts per target (in the query's order)
   Select select = Select::first;
   int keep = 4;              //!< Select::duration: the shortest approach among the first `keep` passing
-  double ball_radius = 0.03; //!< [m]
+  double ball_radius = scene::kDefaultBallRadius;  //!< [m]
   double gravity = 9.81;     //!< the BRT's [m/s^2]
   double ball_clear_within = 0.2;  //!< the freed ball must clear the hand within this [s]
   bool scene_checks = true;  //!< false: no clearance checks (scene, self, ball), for measuring what they cost
@@ -78,6 +78,9 @@ struct TargetPlan {
   std::array<int, kRefusals> refused{};
   std::vector<PlannedThrow> planned;  //!< the plan (one entry when ok)
 };
+
+//! A reason as it goes into a row: commas become ';', quotes and line breaks spaces.
+std::string cell_text(std::string s);
 
 //! The arm's clearance along a whole planned trajectory (the held ball until the release): empty
 //! when it holds, else why not ("panda_link4#0 within 0.02 m of pedestal at t = 1.2 s"); *self

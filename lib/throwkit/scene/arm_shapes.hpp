@@ -21,6 +21,8 @@ namespace throwkit::scene {
 
 //! Default radius of the capsules along the links of a URDF without collision shapes [m].
 inline constexpr double kDefaultLinkRadius = 0.06;
+//! Default radius of the held ball [m] (throw-sim's ball).
+inline constexpr double kDefaultBallRadius = 0.03;
 
 //! One capsule of the arm, in the frame of path link `link`.
 struct ArmShape {

@@ -36,6 +36,11 @@ class ClearanceChecker {
  public:
   //! ddq_max: per joint acceleration bound of every checked motion [rad/s^2].
   ClearanceChecker(const ArmShapes& shapes, Eigen::VectorXd ddq_max, double clearance);
+  //! The checker of `robot`'s shapes (ArmShapes::from_robot with link_radius, ball_radius and
+  //! given), the self pairs that are apart by the clearance at `reference`.
+  static ClearanceChecker for_arm(const RobotModel& robot, double link_radius, double ball_radius,
+                                  const std::vector<NamedCapsule>& given, const Eigen::VectorXd& reference,
+                                  double clearance, Eigen::VectorXd ddq_max);
 
   //! Every arm shape against `world` and the self pairs over [t0, t1]; the held ball (if the
   //! shapes have one) only before t_release.
@@ -67,6 +72,10 @@ class ClearanceChecker {
   double clearance_;
   long max_nodes_ = 200000;
 };
+
+//! A start pose at rest must keep the clearance from `world` (the mount and the ground):
+//! ValueError "start_clearance" naming the two bodies otherwise.
+void require_clear_start(const ClearanceChecker& checker, const Eigen::VectorXd& start, const std::vector<Aabb>& world);
 
 //! The largest h >= 0 with (A + B h) h <= slack (slack >= 0).
 double step_within(double slack, double A, double B);

@@ -57,6 +57,9 @@ struct Scene {
 
 //! The ground's default height: 0.1 m below the lowest box floor, never above the base (z = 0).
 double default_ground_z(double lowest_target_z, const TargetBox& box);
+//! The ground a run uses: the scene's when set, else default_ground_z of the run's lowest target
+//! (lowest_target_z; 0 for none).
+double run_ground_z(const Scene& scene, double lowest_target_z);
 
 //! Checks the scene's values (ValueError naming the quantity: mount_size, box_size, box_wall,
 //! box_floor, ground_z, clearance, obstacle).

@@ -32,7 +32,7 @@ enum class ObjectKind { ball, bottle };
 //! The thrown object.
 struct ObjectSpec {
   ObjectKind kind = ObjectKind::ball;
-  double radius = 0.03;  //!< ball radius [m]
+  double radius = scene::kDefaultBallRadius;  //!< ball radius [m]
   double mass = 0.06;    //!< ball mass [kg]
   //! Bottle: the two-mass bottle of bottle-sim as a rigid cylinder of its height and radius, its
   //! top (node 1) at the TCP, with the masses' total, centre of mass and inertia (docs/sim.md).
