@@ -83,6 +83,7 @@ add_library(throwkit SHARED
   src/trajectory/cartesian_certificate.cpp
   src/trajectory/peak_search.cpp
   src/trajectory/hand_roll.cpp
+  src/trajectory/release_acceleration.cpp
   src/trajectory/jerk_profile.cpp
   src/trajectory/throw_trajectory.cpp
   src/trajectory/throw_selection.cpp

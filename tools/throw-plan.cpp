@@ -50,6 +50,9 @@ namespace sc = throwkit::scene;
 namespace tj = throwkit::trajectory;
 
 const cli::Choices<pl::Select> kSelects({pl::Select::first, pl::Select::duration}, pl::select_name);
+using ReleaseAccel = pl::ThrowPlanOptions::ReleaseAccel;
+const cli::Choices<ReleaseAccel> kReleaseAccels({ReleaseAccel::condition, ReleaseAccel::full, ReleaseAccel::off},
+                                                pl::release_accel_name);
 const cli::Choices<q::SpeedLimits> kSpeedLimits({q::SpeedLimits::stoppable, q::SpeedLimits::constant},
                                                 q::speed_limits_name);
 
@@ -79,10 +82,15 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts, const cli::SceneO
       "      --keep K             with --select duration [%d]\n"
       "      --speed-limits M     release speeds: stoppable (the arm can reach and brake from\n"
       "                           them) or constant (the report's model) [stoppable]\n"
+      "      --release-accel M    the release joint acceleration (docs/plan.md): condition (the\n"
+      "                           hand falls back from the ball at the release), full (also one\n"
+      "                           that brings a release state's own tip acceleration within the\n"
+      "                           Cartesian limits; such states are tried last) or off (zero)\n"
+      "                           [%s]\n"
       "      --start LIST         start configuration, at rest [rad] [the ready pose\n"
       "                           0,-pi/4,0,-3pi/4,0,pi/2,pi/4 for 7 joints]\n"
       "      --radius R           ball radius [m] [%g]\n",
-      kDefaults.max_candidates, kDefaults.keep, kDefaults.ball_radius);
+      kDefaults.max_candidates, kDefaults.keep, pl::release_accel_name(kDefaults.release_accel), kDefaults.ball_radius);
   std::fputs("\nScene (docs/robot.md):\n", out);
   scene_opts.help(out);
   std::fputs("\nRobot:\n", out);
@@ -142,7 +150,7 @@ std::vector<throwkit::Cell> row_cells(const q::TargetInput& in, const pl::Target
 
 int body(int argc, char** argv) {
   enum { kHh = 1000, kBrt, kTarget, kTargets, kMaxCand, kSelect, kKeep, kSpeeds, kStart, kRadius, kThrowset,
-         kSamples, kPlan, kFormat };
+         kSamples, kPlan, kFormat, kReleaseAccel };
   cli::RobotOptions robot_opts;
   cli::ThreadsOption threads_opt;
   cli::SceneOptions scene_opts(true);
@@ -157,7 +165,8 @@ int body(int argc, char** argv) {
        {"keep", required_argument, kKeep},         {"speed-limits", required_argument, kSpeeds},
        {"start", required_argument, kStart},       {"radius", required_argument, kRadius},
        {"throwset", required_argument, kThrowset}, {"samples", required_argument, kSamples},
-       {"rows", required_argument, kPlan},         {"format", required_argument, kFormat}},
+       {"rows", required_argument, kPlan},         {"format", required_argument, kFormat},
+       {"release-accel", required_argument, kReleaseAccel}},
       {&robot_opts, &scene_opts, &threads_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); });
 
   pl::ThrowPlanOptions opt;
@@ -183,6 +192,7 @@ int body(int argc, char** argv) {
       case kMaxCand: opt.max_candidates = static_cast<int>(cli::parse_int("--max-candidates", arg, 1, 100000)); break;
       case kSelect: opt.select = kSelects.parse("--select", arg); break;
       case kKeep: opt.keep = static_cast<int>(cli::parse_int("--keep", arg, 1, 100000)); break;
+      case kReleaseAccel: opt.release_accel = kReleaseAccels.parse("--release-accel", arg); break;
       case kSpeeds: speeds = kSpeedLimits.parse("--speed-limits", arg); break;
       case kStart: start_text = arg; break;
       case kRadius:

@@ -62,6 +62,7 @@ const char* plan_status_name(PlanStatus s) {
 
 const char* refusal_name(Refusal r) {
   switch (r) {
+    case Refusal::release_acceleration: return "release_acceleration";
     case Refusal::joint_limits: return "joint_limits";
     case Refusal::cartesian: return "cartesian";
     case Refusal::palm: return "palm";
@@ -71,6 +72,11 @@ const char* refusal_name(Refusal r) {
     case Refusal::count_: break;
   }
   return "?";
+}
+
+const char* release_accel_name(ThrowPlanOptions::ReleaseAccel m) {
+  using RA = ThrowPlanOptions::ReleaseAccel;
+  return m == RA::off ? "off" : m == RA::condition ? "condition" : "full";
 }
 
 const char* select_name(Select s) { return s == Select::duration ? "duration" : "first"; }
@@ -119,7 +125,58 @@ TargetPlan ThrowPlanner::plan(const Eigen::Vector3d& target) {
     ++out.refused[static_cast<size_t>(why)];
     if (example[static_cast<size_t>(why)].empty()) example[static_cast<size_t>(why)] = text;
   };
-  for (size_t k = 0; k < r.throws.size() && out.n_tried < opt_.max_candidates; ++k) {
+  const auto enough = [&] {
+    return static_cast<int>(out.planned.size()) >= (opt_.select == Select::first ? 1 : opt_.keep);
+  };
+  // One trajectory attempt: plan, then the palm, scene, self and ball checks; a pass is kept.
+  const auto attempt = [&](size_t k, const Eigen::VectorXd& ddq_r) {
+    const query::QueryThrow& thr = r.throws[k];
+    ++out.n_tried;
+    PlannedThrow p;
+    p.release = thr;
+    p.rank = static_cast<int>(k);
+    trajectory::RolledPlan rolled;
+    try {
+      rolled = trajectory::plan_rolled(planner_, chain_, start_, thr.q, thr.dq, opt_.gravity, ddq_r);
+    } catch (const Error& e) {
+      if (e.code() != Exit::no_solution) throw;
+      refuse(classify(e.what()), e.what());
+      return;
+    }
+    if (rolled.drift_tip.z() < 0) {  // NaN (no drift found) compares false
+      refuse(Refusal::palm, "the freed ball drifts into the palm");
+      return;
+    }
+    p.tr = std::move(rolled.tr);
+    p.q_r = rolled.q_r;
+    p.dq_r = thr.dq;
+    p.ddq_r = ddq_r;
+    if (opt_.scene_checks) {
+      bool self = false;
+      const std::string blocked = scene_violation(p.tr, checker_, world, &self, &p.min_clearance);
+      if (!blocked.empty()) {
+        refuse(self ? Refusal::self : Refusal::scene, blocked);
+        return;
+      }
+      const scene::ClearanceResult ball =
+          checker_.check_ball(motion_of(p.tr), p.tr.t_release, p.tr.t_release + thr.flight_time, thr.release,
+                              thr.velocity, opt_.gravity, opt_.ball_radius, opt_.ball_clear_within, in_flight);
+      if (!ball.ok) {
+        refuse(Refusal::ball, "the flying ball meets " + ball.a + " (the arm's clearance or the scene) at t = " +
+                                  g3(ball.t) + " s" + (ball.unproved ? " (not proved clear)" : ""));
+        return;
+      }
+      p.ball_clearance = ball.min_gap;
+    }
+    out.planned.push_back(std::move(p));
+  };
+  // Release states whose own tip acceleration J̇ q̇ breaks a Cartesian limit rarely get a
+  // trajectory even with a release acceleration (the joints' approach cannot hold the tip's
+  // acceleration near the release, docs/plan.md): they are tried after the others, at most
+  // kDeferredAttempts of them.
+  std::vector<std::pair<size_t, Eigen::VectorXd>> deferred;
+  using RA = ThrowPlanOptions::ReleaseAccel;
+  for (size_t k = 0; k < r.throws.size() && out.n_tried < opt_.max_candidates && !enough(); ++k) {
     const query::QueryThrow& thr = r.throws[k];
     // a release velocity into the palm (against the fingers' direction, the tip's z axis): the
     // braking hand runs into the freed ball; refused before any trajectory is planned
@@ -127,65 +184,31 @@ TargetPlan ThrowPlanner::plan(const Eigen::Vector3d& target) {
       refuse(Refusal::palm, "the release velocity points into the palm");
       continue;
     }
-    // the release state's own tip acceleration: the trajectory arrives with zero joint
-    // acceleration, so the tip accelerates by J'(q) q' there whatever the time-scaling; above a
-    // Cartesian limit the release state is refused before planning (a certificate, not a search)
-    {
-      const std::vector<double> zero(static_cast<size_t>(thr.q.size()), 0.0);
-      const TipMotion m = tip_.twist_rate(thr.q.data(), thr.dq.data(), zero.data());
-      const trajectory::ArmLimits& lim = planner_.limits();
-      if (m.a.norm() > lim.cart_a || m.dw.norm() > lim.rot_a) {
-        const bool lin = m.a.norm() > lim.cart_a;
-        refuse(Refusal::cartesian, std::string("the release state's own tip ") + (lin ? "acceleration " : "rotational acceleration ") +
-                                       g3(lin ? m.a.norm() : m.dw.norm()) + (lin ? " m/s^2" : " rad/s^2") +
-                                       " is above the limit " + g3(lin ? lim.cart_a : lim.rot_a) +
-                                       " (zero joint acceleration at the release)");
-        continue;
-      }
-    }
-    ++out.n_tried;
-    PlannedThrow p;
-    p.release = thr;
-    p.rank = static_cast<int>(k);
-    trajectory::RolledPlan rolled;
-    try {
-      rolled = trajectory::plan_rolled(planner_, chain_, start_, thr.q, thr.dq, opt_.gravity);
-    } catch (const Error& e) {
-      if (e.code() != Exit::no_solution) throw;
-      refuse(classify(e.what()), e.what());
+    // the release acceleration: q̈_r that brings the tip's acceleration at the release,
+    // J q̈_r + J̇ q̇_r, within the Cartesian limits with the hand falling back from the ball;
+    // none -> refused before planning (with q̈_r = 0 no time-scaling could change J̇ q̇_r)
+    trajectory::ReleaseAcceleration ra =
+        trajectory::choose_release_acceleration(tip_, planner_.limits(), thr.q, thr.dq, opt_.release_accel != RA::off);
+    if (opt_.release_accel != RA::full && ra.ok() && ra.limits_fix)
+      ra.failure = "the release state's own tip " +
+                   (ra.a_own > planner_.limits().cart_a
+                        ? "acceleration " + g3(ra.a_own) + " m/s^2 is above the limit " + g3(planner_.limits().cart_a)
+                        : "rotational acceleration " + g3(ra.dw_own) + " rad/s^2 is above the limit " +
+                              g3(planner_.limits().rot_a)) +
+                   " (--release-accel full tries a release acceleration for it)";
+    if (!ra.ok()) {
+      refuse(Refusal::release_acceleration, ra.failure);
       continue;
     }
-    if (rolled.drift_tip.z() < 0) {  // NaN (no drift found) compares false
-      refuse(Refusal::palm, "the freed ball drifts into the palm");
-      continue;
-    }
-    p.tr = std::move(rolled.tr);
-    p.q_r = rolled.q_r;
-    p.dq_r = thr.dq;
-    p.ddq_r = p.tr.at(p.tr.t_release).ddq;
-    if (!opt_.scene_checks) {
-      out.planned.push_back(std::move(p));
-      if (opt_.select == Select::first || static_cast<int>(out.planned.size()) >= opt_.keep) break;
-      continue;
-    }
-    bool self = false;
-    const std::string blocked = scene_violation(p.tr, checker_, world, &self, &p.min_clearance);
-    if (!blocked.empty()) {
-      refuse(self ? Refusal::self : Refusal::scene, blocked);
-      continue;
-    }
-    const scene::ClearanceResult ball =
-        checker_.check_ball(motion_of(p.tr), p.tr.t_release, p.tr.t_release + thr.flight_time, thr.release,
-                            thr.velocity, opt_.gravity, opt_.ball_radius, opt_.ball_clear_within, in_flight);
-    if (!ball.ok) {
-      refuse(Refusal::ball, "the flying ball meets " + ball.a + " (the arm's clearance or the scene) at t = " +
-                                g3(ball.t) + " s" + (ball.unproved ? " (not proved clear)" : ""));
-      continue;
-    }
-    p.ball_clearance = ball.min_gap;
-    out.planned.push_back(std::move(p));
-    if (opt_.select == Select::first || static_cast<int>(out.planned.size()) >= opt_.keep) break;
+    if (ra.limits_fix)
+      deferred.emplace_back(k, std::move(ra.ddq));
+    else
+      attempt(k, ra.ddq);
   }
+  for (size_t d = 0; d < deferred.size() && static_cast<int>(d) < kDeferredAttempts &&
+                     out.n_tried < opt_.max_candidates && !enough();
+       ++d)
+    attempt(deferred[d].first, deferred[d].second);
   if (out.planned.empty()) {
     out.status = PlanStatus::infeasible;
     int worst = 0;

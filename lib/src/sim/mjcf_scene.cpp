@@ -24,7 +24,11 @@ constexpr double kFingerBase = 0.0584 - kHandToTcp;  // finger frames' z in the 
 constexpr double kPadHalf[3] = {0.01, 0.004, 0.011};  // pad half sizes x, y (thickness), z
 constexpr double kPadCentreZ = -0.0036;                // pad centre's z in the TCP frame
 constexpr double kFingerHalf[3] = {0.01, 0.006, 0.027};
-constexpr double kHandHalf[3] = {0.03, 0.1, 0.033};    // hand housing below the finger roots
+// The hand housing below the finger roots, sized to lie inside the planner's hand capsule (radius
+// 0.04 m, 0.1 m between its sphere centres along y, 0.04 m above the hand's root): a housing that
+// stuck out of it could touch the mount where the planner proved a clearance.
+constexpr double kHandHalf[3] = {0.025, 0.06, 0.025};
+constexpr double kHandCentre = 0.04;  // above the hand's root [m]
 // Collision groups: the object (1) touches the arm (2) and the scenery (4); the arm's links touch
 // the scenery too (a kinematic playback cannot be pushed away: throw-sim reports such a contact);
 // the gripper's geoms touch the object and the scenery; the planner's hand capsules (8) only the
@@ -234,7 +238,7 @@ std::string scene_mjcf(const RobotModel& robot, const SceneSpec& s, const Eigen:
     arm_geoms(o, shapes, static_cast<int>(i));
     if (i + 1 == n) {
       // the last body's frame is the tip (TCP): the hand housing, the fingers and the TCP site
-      box_geom(o, "hand", 0, 0, -kHandToTcp + kHandHalf[2], kHandHalf[0], kHandHalf[1], kHandHalf[2], kArmBits);
+      box_geom(o, "hand", 0, 0, -kHandToTcp + kHandCentre, kHandHalf[0], kHandHalf[1], kHandHalf[2], kArmBits);
       o << "<site name=\"tcp\" pos=\"0 0 0\"/>\n";
       finger(o, "left", 1);
       finger(o, "right", -1);

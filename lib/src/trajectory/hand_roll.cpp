@@ -47,9 +47,11 @@ std::optional<double> roll_within(double q_last, double delta, double lo, double
 }
 
 RolledPlan plan_rolled(const Planner& planner, const RevoluteChain& chain, const Eigen::VectorXd& start,
-                       const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r, double gravity) {
+                       const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r, double gravity,
+                       const Eigen::VectorXd& ddq_r) {
   RolledPlan out;
-  out.tr = planner.plan(start, q_r, dq_r);
+  const Eigen::VectorXd ddq = ddq_r.size() == 0 ? Eigen::VectorXd::Zero(dq_r.size()) : ddq_r;
+  out.tr = planner.plan(start, q_r, dq_r, ddq);
   out.q_r = q_r;
   const std::optional<double> d = release_roll(chain, out.tr, q_r, dq_r, gravity, &out.drift_tip);
   if (!d) {
@@ -67,7 +69,7 @@ RolledPlan plan_rolled(const Planner& planner, const RevoluteChain& chain, const
   Eigen::VectorXd q = q_r;
   q(last) += *c;
   try {
-    out.tr = planner.plan(start, q, dq_r, out.tr.scale_brake);  // turning the hand leaves the braking as it was
+    out.tr = planner.plan(start, q, dq_r, ddq, out.tr.scale_brake);  // turning the hand leaves the braking as it was
   } catch (const Error&) {
     out.roll = Roll::replan_failed;
     return out;

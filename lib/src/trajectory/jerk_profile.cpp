@@ -61,17 +61,85 @@ double append_ramp(std::vector<Piece>& out, double t, double q, double v1, doubl
 
 namespace {
 
+// The pieces of append_ramp_acc into out[0..2]; returns how many (zero-length phases left out).
+int acc_ramp_pieces(double t, double q, double v1, double a1, double v2, double a2, double A, double J,
+                    Piece out[3]) {
+  const double dv = v2 - v1;
+  // The velocity change is non-decreasing in the peak acceleration ap (one of a1, a2 is zero):
+  // (2 ap^2 - a1^2 - a2^2) / (2J) above both ends, (a1^2 + a2^2 - 2 ap^2) / (2J) below both, and
+  // the single jerk phase's (a1 + a2) |a2 - a1| / (2J) between them.
+  const double mid = (a1 + a2) * std::abs(a2 - a1) / (2 * J);
+  double ap = dv >= mid ? std::sqrt(std::max(0.0, (2 * J * dv + a1 * a1 + a2 * a2) / 2))
+                        : -std::sqrt(std::max(0.0, (a1 * a1 + a2 * a2 - 2 * J * dv) / 2));
+  double t2 = 0;
+  if (std::abs(ap) > A) {  // a plateau at +-A makes up the rest
+    ap = ap > 0 ? A : -A;
+    const double dv_ramps = (ap > 0 ? 1 : -1) * (2 * A * A - a1 * a1 - a2 * a2) / (2 * J);
+    t2 = std::max(0.0, (dv - dv_ramps) / ap);
+  }
+  const double t1 = std::abs(ap - a1) / J, t3 = std::abs(ap - a2) / J;
+  const double j1 = ap >= a1 ? J : -J, j3 = a2 >= ap ? J : -J;
+  int n = 0;
+  Piece p{t, t1, q, v1, a1, j1};
+  JointState s{q, v1, a1};
+  if (t1 > 0) {
+    out[n++] = p;
+    s = eval_piece(p, t1);
+    t += t1;
+  }
+  if (t2 > 0) {
+    p = {t, t2, s.q, s.dq, ap, 0};
+    out[n++] = p;
+    s = eval_piece(p, t2);
+    t += t2;
+  }
+  if (t3 > 0) {
+    // started from the state that lands exactly on (v2, a2)
+    const double a_start = a2 - j3 * t3;
+    out[n++] = {t, t3, s.q, v2 - (a_start * t3 + j3 * t3 * t3 / 2), a_start, j3};
+  }
+  return n;
+}
+
+}  // namespace
+
+double append_ramp_acc(std::vector<Piece>& out, double t, double q, double v1, double a1, double v2, double a2,
+                       double a_max, double j_max) {
+  if (a1 == 0 && a2 == 0) return append_ramp(out, t, q, v1, v2, a_max, j_max);
+  Piece ps[3];
+  const int n = acc_ramp_pieces(t, q, v1, a1, v2, a2, a_max, j_max, ps);
+  for (int k = 0; k < n; ++k) out.push_back(ps[k]);
+  return n > 0 ? ps[n - 1].t0 + ps[n - 1].dt : t;
+}
+
+RampSpan ramp_span(double v1, double a1, double v2, double a2, double a_max, double j_max) {
+  if (a1 == 0 && a2 == 0) return {ramp_time_inline(v2 - v1, a_max, j_max), (v1 + v2) / 2 * ramp_time_inline(v2 - v1, a_max, j_max)};
+  Piece ps[3];
+  const int n = acc_ramp_pieces(0, 0, v1, a1, v2, a2, a_max, j_max, ps);
+  if (n == 0) return {};
+  const Piece& last = ps[n - 1];
+  return {last.t0 + last.dt, eval_piece(last, last.dt).q};
+}
+
+namespace {
+
 double ramp_disp(double v1, double v2, const JointDynLimits& lim) {
   return (v1 + v2) / 2 * ramp_time_inline(v2 - v1, lim.a, lim.j);
 }
 
 }  // namespace
 
-std::vector<ApproachShape> approach_candidates(double d, double vr, const JointDynLimits& lim) {
+std::vector<ApproachShape> approach_candidates(double d, double vr, const JointDynLimits& lim, double ar) {
   std::vector<ApproachShape> out;
-  const auto h = [&](double vc) { return d - ramp_disp(0, vc, lim) - ramp_disp(vc, vr, lim); };
+  if (std::isinf(lim.j)) ar = 0;  // without a jerk limit the acceleration may jump at the release
+  const double a_last = std::max(lim.a, std::abs(ar));  // the last ramp's acceleration bound
+  const auto h = [&](double vc) {
+    return d - ramp_disp(0, vc, lim) -
+           (ar == 0 ? ramp_disp(vc, vr, lim) : ramp_span(vc, 0, vr, ar, a_last, lim.j).displacement);
+  };
   const auto total = [&](double vc, double tc) {
-    return ramp_time_inline(vc, lim.a, lim.j) + tc + ramp_time_inline(vr - vc, lim.a, lim.j);
+    return ramp_time_inline(vc, lim.a, lim.j) + tc +
+           (ar == 0 ? ramp_time_inline(vr - vc, lim.a, lim.j) : ramp_span(vc, 0, vr, ar, a_last, lim.j).duration);
   };
   for (const double vc : {lim.v, -lim.v}) {
     const double tc = h(vc) / vc;
@@ -110,7 +178,10 @@ std::vector<ApproachShape> approach_candidates(double d, double vr, const JointD
   int kCells = 0;  // samples v[0..kCells]
   for (int i = 0; i <= kGrid; ++i) v[kCells++] = i == kGrid ? lim.v : -lim.v + 2 * lim.v * i / kGrid;
   const double sw = std::isinf(lim.j) ? 0 : lim.a * lim.a / lim.j;
-  const double kinks[] = {0.0, vr, sw, -sw, vr + sw, vr - sw};
+  // the last ramp's: its single-phase point and its plateau switches (vr and vr -+ sw at ar = 0)
+  const double mid = ar == 0 ? 0 : ar * std::abs(ar) / (2 * lim.j);
+  const double sw_last = ar == 0 ? sw : (2 * a_last * a_last - ar * ar) / (2 * lim.j);
+  const double kinks[] = {0.0, vr - mid, sw, -sw, vr + sw_last, vr - sw_last};
   const auto kink = [&](double x) { return std::find(std::begin(kinks), std::end(kinks), x) != std::end(kinks); };
   for (const double x : kinks)
     if (x > -lim.v && x < lim.v) v[kCells++] = x;
@@ -198,7 +269,8 @@ double approach_lower_bound(double d, double vr, double v_max, double a_max) {
 }
 
 double append_approach(std::vector<Piece>& out, double t, double q0, double vr, const ApproachShape& s,
-                       const JointDynLimits& lim) {
+                       const JointDynLimits& lim, double ar) {
+  if (std::isinf(lim.j)) ar = 0;
   const auto end_q = [&](double q) {
     if (out.empty()) return q;
     return eval_piece(out.back(), out.back().dt).q;
@@ -211,7 +283,8 @@ double append_approach(std::vector<Piece>& out, double t, double q0, double vr, 
     t += s.t_cruise;
     q = end_q(q);
   }
-  return append_ramp(out, t, q, s.vc, vr, lim.a, lim.j);
+  if (ar == 0) return append_ramp(out, t, q, s.vc, vr, lim.a, lim.j);
+  return append_ramp_acc(out, t, q, s.vc, 0, vr, ar, std::max(lim.a, std::abs(ar)), lim.j);
 }
 
 PieceExtrema piece_extrema(const std::vector<Piece>& pieces) {

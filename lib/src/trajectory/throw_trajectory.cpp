@@ -184,7 +184,7 @@ struct JointApproaches {
 // The approaches with limits scaled by s_app (velocity x s, acceleration x s^2, jerk x s^3: a
 // time-scaling by 1/s).
 JointApproaches plan_approaches(const ArmLimits& L, const Eigen::VectorXd& start, const Eigen::VectorXd& q_r,
-                                const Eigen::VectorXd& dq_r, double s_app) {
+                                const Eigen::VectorXd& dq_r, const Eigen::VectorXd& ddq_r, double s_app) {
   const int n = static_cast<int>(start.size());
   JointApproaches ja;
   ja.scale = s_app;
@@ -199,11 +199,14 @@ JointApproaches plan_approaches(const ArmLimits& L, const Eigen::VectorXd& start
     const auto fit = [&](double s, std::vector<Piece>& out) {
       const JointDynLimits l = scaled(L, i, s);
       out.reserve(7);  // two ramps of up to 3 pieces and a cruise: one allocation
-      for (const ApproachShape& c : approach_candidates(d, dq_r[i], l)) {
+      for (const ApproachShape& c : approach_candidates(d, dq_r[i], l, ddq_r[i])) {
         out.clear();
-        append_approach(out, 0, start[i], dq_r[i], c, l);
+        append_approach(out, 0, start[i], dq_r[i], c, l, ddq_r[i]);
         const PieceExtrema e = piece_extrema(out);
-        if (e.q_min >= L.q_min[i] - kPosTol && e.q_max <= L.q_max[i] + kPosTol) return c.duration;
+        // (a release acceleration can make the last ramp overshoot the speed limit)
+        if (e.q_min >= L.q_min[i] - kPosTol && e.q_max <= L.q_max[i] + kPosTol &&
+            within_limit(e.dq_abs, L.dq_max[i]))
+          return c.duration;
       }
       return -1.0;
     };
@@ -248,8 +251,8 @@ JointApproaches plan_approaches(const ArmLimits& L, const Eigen::VectorXd& start
 // The trajectory: the approaches synchronised on the slowest joint, then braking with limits
 // scaled by s_brk.
 ThrowTrajectory build(const ArmLimits& L, const PlanOptions& opt, const Eigen::VectorXd& start,
-                      const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r, const JointApproaches& ja,
-                      double s_brk) {
+                      const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r, const Eigen::VectorXd& ddq_r,
+                      const JointApproaches& ja, double s_brk) {
   const int n = static_cast<int>(start.size());
   ThrowTrajectory tr;
   tr.joints.assign(n, {});
@@ -285,33 +288,80 @@ ThrowTrajectory build(const ArmLimits& L, const PlanOptions& opt, const Eigen::V
   // ramp of phi from 1 to 0 under the tightest joint's A_i/|dq_r,i| and J_i/|dq_r,i|, so the joint
   // motion stays on the release direction and the hand's J ddq points along -v at the start of the
   // braking. Falls back to each joint's own fastest stop when that one leaves a position limit.
+  // With a release acceleration ddq_r, joint i follows dq_r,i phi(t) + ddq_r,i psi(t): psi takes
+  // the acceleration from 1 back to 0 with no net velocity (psi(0) = 0, psi'(0) = 1, both 0 at
+  // its end) under the jerk left to it, so the braking starts exactly at the release state and
+  // stays near the release direction; each joint's bounds are the sums of the two parts'.
   tr.brake_proportional = false;
+  const bool release_acc = ddq_r.cwiseAbs().maxCoeff() > 0;
   if (opt.proportional_brake && dq_r.cwiseAbs().maxCoeff() > 0) {
-    double a_bar = std::numeric_limits<double>::infinity(), j_bar = a_bar;
+    double a_bar = std::numeric_limits<double>::infinity(), j_bar = a_bar, j_psi = a_bar;
+    for (int i = 0; i < n; ++i)
+      if (ddq_r[i] != 0) j_psi = std::min(j_psi, scaled(L, i, s_brk).j / 2 / std::abs(ddq_r[i]));
     for (int i = 0; i < n; ++i)
       if (dq_r[i] != 0) {
         const JointDynLimits lb = scaled(L, i, s_brk);
-        a_bar = std::min(a_bar, lb.a / std::abs(dq_r[i]));
-        j_bar = std::min(j_bar, lb.j / std::abs(dq_r[i]));
+        const double a_share = s_brk * s_brk * (L.ddq_max[i] - std::abs(ddq_r[i]));  // what psi leaves
+        const double j_share = lb.j - (ddq_r[i] != 0 ? std::abs(ddq_r[i]) * j_psi : 0);
+        a_bar = std::min(a_bar, a_share / std::abs(dq_r[i]));
+        j_bar = std::min(j_bar, j_share / std::abs(dq_r[i]));
       }
-    std::vector<Piece> unit;
-    const double te = append_ramp(unit, t_rel, 0, 1, 0, a_bar, j_bar);
-    const double reach = eval_piece(unit.back(), unit.back().dt).q;  // integral of phi [s]
-    bool inside = true;
-    for (int i = 0; i < n && inside; ++i) {
-      const double stop = q_r[i] + dq_r[i] * reach;
-      inside = stop >= L.q_min[i] - kPosTol && stop <= L.q_max[i] + kPosTol;  // monotonic: the end is the extremum
+    std::vector<Piece> unit, kick;
+    double te = append_ramp(unit, t_rel, 0, 1, 0, a_bar, j_bar);
+    if (release_acc) te = std::max(te, append_ramp_acc(kick, t_rel, 0, 0, 1, 0, 0, 1, j_psi));
+    std::vector<std::vector<Piece>> brake(static_cast<size_t>(n));
+    bool inside = a_bar > 0 && j_bar > 0;
+    if (!release_acc && inside) {
+      const double reach = eval_piece(unit.back(), unit.back().dt).q;  // integral of phi [s]
+      for (int i = 0; i < n && inside; ++i) {
+        const double stop = q_r[i] + dq_r[i] * reach;
+        inside = stop >= L.q_min[i] - kPosTol && stop <= L.q_max[i] + kPosTol;  // monotonic: the end is the extremum
+      }
+      for (int i = 0; i < n && inside; ++i) {
+        const double v = dq_r[i];
+        if (v == 0) {
+          brake[i].push_back({t_rel, 0, q_r[i], 0, 0, 0});
+          continue;
+        }
+        for (const Piece& u : unit) brake[i].push_back({u.t0, u.dt, q_r[i] + v * u.q, v * u.dq, v * u.ddq, v * u.jerk});
+      }
+    } else if (inside) {
+      // the two profiles' pieces merged on the union of their boundaries
+      std::vector<double> cuts{t_rel, te};
+      for (const auto* ps : {&unit, &kick})
+        for (const Piece& u : *ps) cuts.push_back(u.t0), cuts.push_back(u.t0 + u.dt);
+      std::sort(cuts.begin(), cuts.end());
+      cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+      std::size_t cu = 0, ck = 0;
+      const auto jerk_in = [](const std::vector<Piece>& ps, double t) {
+        for (const Piece& u : ps)
+          if (t >= u.t0 && t < u.t0 + u.dt) return u.jerk;
+        return 0.0;
+      };
+      for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+        const double t0 = cuts[k], dt = cuts[k + 1] - t0, tm = t0 + dt / 2;
+        if (!(dt > 0)) continue;
+        const JointState u = state_at(unit, t0, cu), w = kick.empty() ? JointState{} : state_at(kick, t0, ck);
+        const double ju = jerk_in(unit, tm), jw = jerk_in(kick, tm);
+        for (int i = 0; i < n; ++i) {
+          const double v = dq_r[i], a = ddq_r[i];
+          brake[i].push_back({t0, dt, q_r[i] + v * u.q + a * w.q, v * u.dq + a * w.dq, v * u.ddq + a * w.ddq,
+                              v * ju + a * jw});
+        }
+      }
+      for (int i = 0; i < n && inside; ++i) {
+        if (brake[i].empty()) brake[i].push_back({t_rel, 0, q_r[i], 0, 0, 0});
+        brake[i].front().q = q_r[i], brake[i].front().dq = dq_r[i], brake[i].front().ddq = ddq_r[i];
+        const PieceExtrema e = piece_extrema(brake[i]);
+        inside = e.q_min >= L.q_min[i] - kPosTol && e.q_max <= L.q_max[i] + kPosTol &&
+                 within_limit(e.dq_abs, L.dq_max[i]);
+      }
     }
     if (inside) {
       tr.brake_proportional = true;
       for (int i = 0; i < n; ++i) {
-        const double v = dq_r[i];
-        if (v == 0) {
-          tr.joints[i].push_back({t_rel, 0, q_r[i], 0, 0, 0});
-          continue;
-        }
-        for (const Piece& u : unit)
-          tr.joints[i].push_back({u.t0, u.dt, q_r[i] + v * u.q, v * u.dq, v * u.ddq, v * u.jerk});
+        if (release_acc) clamp_positions(brake[i], L.q_min[i], L.q_max[i]);
+        tr.joints[i].insert(tr.joints[i].end(), brake[i].begin(), brake[i].end());
       }
       tr.t_end = te;
       return tr;
@@ -325,17 +375,17 @@ ThrowTrajectory build(const ArmLimits& L, const PlanOptions& opt, const Eigen::V
     const auto stop_at = [&](double s, double& te_out) {
       ps.resize(b);
       const JointDynLimits lb = scaled(L, i, s);
-      te_out = append_ramp(ps, t_rel, q_r[i], dq_r[i], 0, lb.a, lb.j);
+      te_out = append_ramp_acc(ps, t_rel, q_r[i], dq_r[i], ddq_r[i], 0, 0, std::max(lb.a, std::abs(ddq_r[i])), lb.j);
       if (ps.size() == b) ps.push_back({t_rel, 0, q_r[i], 0, 0, 0});
       // the braking starts exactly at the release state
       ps[b].q = q_r[i];
       ps[b].dq = dq_r[i];
-      ps[b].ddq = 0;
+      ps[b].ddq = ddq_r[i];
       const std::vector<Piece> brake(ps.begin() + static_cast<long>(b), ps.end());
       return piece_extrema(brake);
     };
     const auto inside = [&](const PieceExtrema& e) {
-      return e.q_min >= L.q_min[i] - kPosTol && e.q_max <= L.q_max[i] + kPosTol;
+      return e.q_min >= L.q_min[i] - kPosTol && e.q_max <= L.q_max[i] + kPosTol && within_limit(e.dq_abs, L.dq_max[i]);
     };
     double te = 0;
     PieceExtrema e = stop_at(s_brk, te);
@@ -349,6 +399,10 @@ ThrowTrajectory build(const ArmLimits& L, const PlanOptions& opt, const Eigen::V
       }
       e = stop_at(hi, te);
     }
+    if (!inside(e) && e.q_min >= L.q_min[i] - kPosTol && e.q_max <= L.q_max[i] + kPosTol)
+      throw no_solution("no feasible stop: braking joint " + std::to_string(i + 1) + " from " + num(dq_r[i]) +
+                        " rad/s at " + num(ddq_r[i]) + " rad/s^2 passes its speed limit " + num(L.dq_max[i]) +
+                        " rad/s");
     if (!inside(e)) {
       const double stop = e.q_min < L.q_min[i] ? e.q_min : e.q_max;
       throw no_solution("no feasible stop: braking joint " + std::to_string(i + 1) + " from " +
@@ -371,8 +425,13 @@ ThrowTrajectory build(const ArmLimits& L, const PlanOptions& opt, const Eigen::V
 
 ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorXd& q_r,
                               const Eigen::VectorXd& dq_r, double brake_scale) const {
+  return plan(start, q_r, dq_r, Eigen::VectorXd::Zero(dq_r.size()), brake_scale);
+}
+
+ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r,
+                              const Eigen::VectorXd& ddq_r, double brake_scale) const {
   const int n = chain_.dof();
-  if (start.size() != n || q_r.size() != n || dq_r.size() != n)
+  if (start.size() != n || q_r.size() != n || dq_r.size() != n || ddq_r.size() != n)
     throw ValueError("configuration", "a configuration needs " + std::to_string(n) + " joint values");
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(start[i]) || start[i] < lim_.q_min[i] || start[i] > lim_.q_max[i])
@@ -384,6 +443,10 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
     if (!std::isfinite(dq_r[i]) || !within_limit(dq_r[i], lim_.dq_max[i]))
       throw ValueError("dq_release", "release joint velocity " + jname("dq", i) + " = " + num(dq_r[i]) +
                         " rad/s exceeds its limit " + num(lim_.dq_max[i]) + " rad/s");
+    // below the limit: the braking needs some acceleration of its own
+    if (!std::isfinite(ddq_r[i]) || !(std::abs(ddq_r[i]) < lim_.ddq_max[i]))
+      throw ValueError("ddq_release", "release joint acceleration " + jname("ddq", i) + " = " + num(ddq_r[i]) +
+                        " rad/s^2 is not below its limit " + num(lim_.ddq_max[i]) + " rad/s^2");
   }
   Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, n);
   Eigen::Vector3d p;
@@ -401,8 +464,8 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
   for (int i = 0; i < n; ++i)
     bound = std::max(bound, approach_lower_bound(q_r[i] - start[i], dq_r[i], lim_.dq_max[i], lim_.ddq_max[i]));
 
-  JointApproaches approaches = plan_approaches(lim_, start, q_r, dq_r, 1);
-  ThrowTrajectory tr = build(lim_, opt_, start, q_r, dq_r, approaches, 1);
+  JointApproaches approaches = plan_approaches(lim_, start, q_r, dq_r, ddq_r, 1);
+  ThrowTrajectory tr = build(lim_, opt_, start, q_r, dq_r, ddq_r, approaches, 1);
   CartesianPeaks peaks_app, peaks_brk;
   const double joint_only = tr.approach_joint_only;
   if (opt_.cartesian) {
@@ -455,8 +518,8 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
       };
       const auto make = [&](double x) {
         Trial tl;
-        if (approach) tl.ja = plan_approaches(lim_, start, q_r, dq_r, x);
-        tl.t = build(lim_, opt_, start, q_r, dq_r, approach ? tl.ja : approaches, approach ? 1 : x);
+        if (approach) tl.ja = plan_approaches(lim_, start, q_r, dq_r, ddq_r, x);
+        tl.t = build(lim_, opt_, start, q_r, dq_r, ddq_r, approach ? tl.ja : approaches, approach ? 1 : x);
         tl.t0 = approach ? 0 : tl.t.t_release;
         tl.duration = approach ? tl.t.t_release : tl.t.t_end - tl.t.t_release;
         return tl;
@@ -555,6 +618,23 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
       tr = std::move(best);
       if (approach) approaches = std::move(best_app);
     }
+  }
+  // Every proof above reads the pieces one at a time: they must join up (a gap would be a jump of
+  // the arm that no proof sees), and the release state must be the one asked for.
+  for (int i = 0; i < n; ++i) {
+    const std::vector<Piece>& ps = tr.joints[static_cast<size_t>(i)];
+    for (size_t k = 0; k + 1 < ps.size(); ++k) {
+      const JointState e = eval_piece(ps[k], ps[k].dt);
+      const Piece& b = ps[k + 1];
+      if (std::abs(e.q - b.q) > 1e-9 || std::abs(e.dq - b.dq) > 1e-9 * (1 + std::abs(b.dq)) ||
+          std::abs(e.ddq - b.ddq) > 1e-7 * (1 + std::abs(b.ddq)) || std::abs(ps[k].t0 + ps[k].dt - b.t0) > 1e-12)
+        throw internal_error("trajectory planner: joint " + std::to_string(i + 1) + "'s pieces do not join at t = " +
+                             num(b.t0) + " s");
+    }
+    std::size_t cur = 0;
+    const JointState r = state_at(ps, tr.t_release, cur);
+    if (std::abs(r.q - q_r[i]) > 1e-9 || std::abs(r.dq - dq_r[i]) > 1e-9 || std::abs(r.ddq - ddq_r[i]) > 1e-7)
+      throw internal_error("trajectory planner: joint " + std::to_string(i + 1) + " misses the release state");
   }
   tr.approach_bound = bound;
   tr.approach_joint_only = joint_only;

@@ -20,6 +20,7 @@
 #include "throwkit/robot/tip_motion.hpp"
 #include "throwkit/scene/motion_clearance.hpp"
 #include "throwkit/scene/scene.hpp"
+#include "throwkit/trajectory/release_acceleration.hpp"
 #include "throwkit/trajectory/throw_trajectory.hpp"
 
 namespace throwkit::plan {
@@ -31,6 +32,7 @@ const char* plan_status_name(PlanStatus s);
 
 //! Why a candidate was refused.
 enum class Refusal {
+  release_acceleration,  //!< no release joint acceleration meets the Cartesian limits and the release condition
   joint_limits,  //!< no trajectory within the joint limits (position, speed, stopping)
   cartesian,     //!< the tip's Cartesian limits cannot be met
   palm,          //!< the freed ball drifts into the palm
@@ -41,6 +43,10 @@ enum class Refusal {
 };
 constexpr int kRefusals = static_cast<int>(Refusal::count_);
 const char* refusal_name(Refusal r);
+
+//! At most this many trajectory attempts per target go to release states whose own tip
+//! acceleration breaks a Cartesian limit; they come after every other candidate.
+constexpr int kDeferredAttempts = 4;
 
 //! How to choose among the candidates that pass.
 enum class Select { first, duration };
@@ -55,7 +61,15 @@ struct ThrowPlanOptions {
   double gravity = 9.81;     //!< the BRT's [m/s^2]
   double ball_clear_within = 0.2;  //!< the freed ball must clear the hand within this [s]
   bool scene_checks = true;  //!< false: no clearance checks (scene, self, ball), for measuring what they cost
+  //! The release joint acceleration (docs/plan.md): off = q̈_r = 0; condition = the q̈_r that
+  //! makes the hand fall back from the ball (u · a <= 0); full = also the q̈_r that brings a
+  //! release state's own tip acceleration within the Cartesian limits (those candidates are
+  //! tried last, at most kDeferredAttempts). Without full, a release state whose own tip
+  //! acceleration J̇ q̇ breaks a Cartesian limit is refused before planning.
+  enum class ReleaseAccel { off, condition, full } release_accel = ReleaseAccel::condition;
 };
+
+const char* release_accel_name(ThrowPlanOptions::ReleaseAccel m);
 
 //! The planned throw of a target.
 struct PlannedThrow {

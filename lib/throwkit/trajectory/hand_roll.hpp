@@ -53,10 +53,13 @@ struct RolledPlan {
   Eigen::Vector3d drift_tip = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
-//! Plans to (q_r, dq_r) (errors as Planner::plan), then, when release_roll gives a turn of more
-//! than 1e-9 rad that roll_within keeps within the last joint's limits, plans again to the turned
-//! configuration; if that plan fails, the first one is kept (Roll::replan_failed).
+//! Plans to (q_r, dq_r, ddq_r) (ddq_r empty: zero; errors as Planner::plan), then, when
+//! release_roll gives a turn of more than 1e-9 rad that roll_within keeps within the last
+//! joint's limits, plans again to the turned configuration with the same ddq_r (the tip's motion
+//! does not depend on the last joint's angle); if that plan fails, the first one is kept
+//! (Roll::replan_failed).
 RolledPlan plan_rolled(const Planner& planner, const RevoluteChain& chain, const Eigen::VectorXd& start,
-                       const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r, double gravity);
+                       const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r, double gravity,
+                       const Eigen::VectorXd& ddq_r = Eigen::VectorXd());
 
 }  // namespace throwkit::trajectory

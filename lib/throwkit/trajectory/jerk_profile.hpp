@@ -40,8 +40,25 @@ double ramp_time(double dv, double a_max, double j_max);
 double append_ramp(std::vector<Piece>& out, double t, double q, double v1, double v2, double a_max,
                    double j_max);
 
-//! A member of the approach family from rest at 0 to displacement d [rad] and velocity vr:
-//! ramp 0 -> vc, cruise at vc for t_cruise, ramp vc -> vr; every boundary at zero acceleration.
+//! The fastest velocity change from (v1, a1) to (v2, a2) [rad/s, rad/s^2] with |a| <= a_max and
+//! |jerk| <= j_max (finite), one of a1, a2 zero, both within a_max: a jerk phase to a peak
+//! acceleration, a plateau at +-a_max when the peak would pass it, a jerk phase to a2 (the
+//! time-optimal control of the acceleration, bang-bang with one switch). With a1 = a2 = 0 it is
+//! append_ramp's. Appends its pieces from (q, v1, a1) at time t and returns the end time; the
+//! last piece ends exactly at (v2, a2).
+double append_ramp_acc(std::vector<Piece>& out, double t, double q, double v1, double a1, double v2, double a2,
+                       double a_max, double j_max);
+
+//! Duration [s] and displacement [rad] of that velocity change.
+struct RampSpan {
+  double duration = 0, displacement = 0;
+};
+RampSpan ramp_span(double v1, double a1, double v2, double a2, double a_max, double j_max);
+
+//! A member of the approach family from rest at 0 to displacement d [rad], velocity vr and
+//! acceleration ar: ramp 0 -> vc, cruise at vc for t_cruise, ramp vc -> (vr, ar); every other
+//! boundary at zero acceleration. The last ramp may use |ar| as its acceleration bound when that
+//! is above the limits' (a slowed-down approach still reaches the release acceleration).
 struct ApproachShape {
   double vc = 0;        //!< peak (cruise) velocity [rad/s]
   double t_cruise = 0;  //!< cruise duration [s]
@@ -52,7 +69,7 @@ struct ApproachShape {
 //! displacement allows it, and every peak velocity with no cruise (roots of the displacement
 //! equation, found on an 8-cell grid plus the points where it is not smooth, touching pairs by a
 //! bracketed maximum search; docs/trajectory.md). Never empty for finite limits.
-std::vector<ApproachShape> approach_candidates(double d, double vr, const JointDynLimits& lim);
+std::vector<ApproachShape> approach_candidates(double d, double vr, const JointDynLimits& lim, double ar = 0);
 
 //! The shortest time [s] from rest to (d, vr) with |v| <= v_max and |a| <= a_max and no jerk
 //! limit or position limit: a rigorous lower bound for any jerk-limited motion (the second-order
@@ -61,7 +78,7 @@ double approach_lower_bound(double d, double vr, double v_max, double a_max);
 
 //! Appends an approach shape's pieces from (q0, rest) at time t; returns the end time.
 double append_approach(std::vector<Piece>& out, double t, double q0, double vr, const ApproachShape& s,
-                       const JointDynLimits& lim);
+                       const JointDynLimits& lim, double ar = 0);
 
 //! Extreme values of position, velocity, acceleration and |jerk| over pieces, found analytically
 //! (roots of the velocity quadratic and acceleration line inside each piece, and its ends).

@@ -1,4 +1,4 @@
-// The throw trajectory: from a start configuration at rest to the release state (q_r, dq_r)
+// The throw trajectory: from a start configuration at rest to the release state (q_r, dq_r, ddq_r)
 // exactly at t_release, then braking to rest, within the joint position, velocity, acceleration
 // and jerk limits at every instant (closed-form constant-jerk pieces whose extrema are checked
 // analytically) and the tip's Cartesian limits (proved between adaptive nodes, met by
@@ -94,6 +94,11 @@ class Planner {
   //! the braking at that scale fails.
   ThrowTrajectory plan(const Eigen::VectorXd& start, const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r,
                        double brake_scale = 0) const;
+  //! The same to the release state (q_r, dq_r, ddq_r): the approach's last ramp ends at the
+  //! release acceleration ddq_r (each |ddq_r,i| below its limit, else usage_error "ddq_release")
+  //! and the braking starts from it. With ddq_r = 0 it is the plan above.
+  ThrowTrajectory plan(const Eigen::VectorXd& start, const Eigen::VectorXd& q_r, const Eigen::VectorXd& dq_r,
+                       const Eigen::VectorXd& ddq_r, double brake_scale = 0) const;
   //! The tip's peak Cartesian quantities of a trajectory over [t0, t1] at the planner's step;
   //! with stop_at_violation the scan ends at the first value over its limit; step > 0 replaces
   //! the planner's step [s].
