@@ -52,6 +52,27 @@ grep -q 'targets planned' "$T/err" || fail "no summary: $(cat "$T/err")"
 "$BIN/tk-info" --get ground_z "$T/plan.tkb" >/dev/null || fail "plan.tkb: no ground recorded"
 "$BIN/tk-info" --get tool "$T/ts.tkb" | grep -qx throw-plan || fail "ts.tkb: tool"
 
+# The release acceleration (a box whose throw needs one, for the hand to fall back from the ball):
+# the THROWSET holds the row's ddq, throw-traj plans to that state from it and its release sample
+# has that acceleration.
+run 0 "${H[@]}" --target=-1.4,-0.6,-1.1 --throwset "$T/ts2.tkb" -q
+cp "$T/out" "$T/rows2.csv"
+awk -F, 'NR == 2 { for (i = 22; i <= 28; i++) if ($i + 0 != 0) nz = 1 } END { exit !nz }' "$T/rows2.csv" ||
+  fail "no release acceleration where one is needed: $(sed -n 2p "$T/rows2.csv")"
+"$BIN/tk-dump" "$T/ts2.tkb" throws >"$T/ts.csv" || fail "tk-dump ts2.tkb"
+for i in 1 2 3 4 5 6 7; do
+  a=$(col "$T/rows2.csv" ddq$i 1) b=$(col "$T/ts.csv" ddq$i 1)
+  awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; exit !(a != "" && b != "" && d < 1e-12 && d > -1e-12) }' ||
+    fail "ddq$i: rows $a, THROWSET $b"
+done
+"$BIN/throw-traj" -i "$T/ts2.tkb" --row 0 --roll keep --samples "$T/tt.csv" -q 2>"$T/tt.err" || fail "throw-traj on the THROWSET: $(cat "$T/tt.err")"
+for i in 1 2 3 4 5 6 7; do
+  a=$(col "$T/rows2.csv" ddq$i 1)
+  b=$(awk -F, -v n="ddq$i" 'NR == 1 { for (k = 1; k <= NF; k++) { if ($k == n) c = k; if ($k == "phase") p = k }; next } $p == "release" { print $c; exit }' "$T/tt.csv")
+  awk -v a="$a" -v b="$b" 'BEGIN { d = a - b; exit !(b != "" && d < 1e-6 && d > -1e-6) }' ||
+    fail "throw-traj's release sample: ddq$i $b, want $a"
+done
+
 # throw-sim needs nothing else: the recorded scene, in the box, the arm touching nothing.
 "$BIN/throw-sim" -i "$T/plan.tkb" -o "$T/sim.csv" 2>"$T/sim.err" || fail "throw-sim on the plan: $(cat "$T/sim.err")"
 grep -q 'the scene recorded in' "$T/sim.err" || fail "throw-sim did not use the recorded scene: $(cat "$T/sim.err")"

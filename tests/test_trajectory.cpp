@@ -18,12 +18,14 @@
 
 #include "throwkit/core/error.hpp"
 #include "throwkit/core/limit_slack.hpp"
+#include "throwkit/core/value_error.hpp"
 #include "throwkit/io/tkb.hpp"
 #include <Eigen/Geometry>
 
 #include "throwkit/robot/kinematics.hpp"
 #include "throwkit/robot/tip_motion.hpp"
 #include "throwkit/trajectory/hand_roll.hpp"
+#include "throwkit/trajectory/release_acceleration.hpp"
 #include "throwkit/trajectory/trajectory_csv.hpp"
 #include "throwkit/trajectory/trajectory_file.hpp"
 
@@ -49,6 +51,7 @@ Eigen::VectorXd ready() { return panda_ready_pose(); }
 
 struct Release {
   Eigen::VectorXd q, dq;
+  Eigen::VectorXd ddq = Eigen::VectorXd::Zero(7);  // the release acceleration
 };
 // Release states well inside the limits (10 % margin in position, 70 % of the speed limit).
 std::vector<Release> random_releases(int count, unsigned seed) {
@@ -57,7 +60,7 @@ std::vector<Release> random_releases(int count, unsigned seed) {
   const ArmLimits& L = arm().lim;
   std::vector<Release> out;
   for (int k = 0; k < count; ++k) {
-    Release r{Eigen::VectorXd(7), Eigen::VectorXd(7)};
+    Release r{Eigen::VectorXd(7), Eigen::VectorXd(7), Eigen::VectorXd::Zero(7)};
     for (int i = 0; i < 7; ++i) {
       const double span = L.q_max[i] - L.q_min[i];
       r.q[i] = L.q_min[i] + span * (0.1 + 0.8 * U(rng));
@@ -105,7 +108,7 @@ void check_joint_limits(const ThrowTrajectory& tr, const Eigen::VectorXd& start,
   for (int i = 0; i < tr.dof(); ++i) {
     EXPECT_NEAR(s.q[i], r.q[i], 1e-9);
     EXPECT_NEAR(s.dq[i], r.dq[i], 1e-9);
-    EXPECT_NEAR(s.ddq[i], 0, 1e-9);
+    EXPECT_NEAR(s.ddq[i], r.ddq[i], 1e-9 * L.ddq_max[i]);
   }
   const ArmState just_before = tr.at(tr.t_release - 1e-9);
   EXPECT_LE((just_before.q - r.q).norm(), 1e-8);
@@ -149,6 +152,80 @@ TEST(JerkProfile, RampIsFastestAndEndsExactly) {
   append_ramp(ps, 0, 0, 0, 1e-3, 15, 7500);  // triangle
   EXPECT_EQ(ps.size(), 2u);
   EXPECT_NEAR(ramp_time(1e-3, 15, 7500), 2 * std::sqrt(1e-3 / 7500), 1e-15);
+}
+
+// The ramp between boundary accelerations: ends exactly at (v2, a2), within |a| <= A and
+// |jerk| <= J, continuous; with both accelerations zero it is append_ramp's.
+TEST(JerkProfile, AccelerationRampEndsExactlyWithinLimits) {
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const double A = 15, J = 7500;
+  int plateaus = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double v1 = 2 * U(rng), v2 = 2 * U(rng), a = 0.9 * A * U(rng);
+    const bool at_end = k % 2 == 0;  // the nonzero acceleration at the end, else at the start
+    const double a1 = at_end ? 0 : a, a2 = at_end ? a : 0;
+    std::vector<Piece> ps;
+    const double te = append_ramp_acc(ps, 0.25, 0.1, v1, a1, v2, a2, A, J);
+    ASSERT_FALSE(ps.empty());
+    EXPECT_NEAR(ps.front().t0, 0.25, 1e-15);
+    EXPECT_NEAR(ps.front().dq, v1, 1e-12);
+    EXPECT_NEAR(ps.front().ddq, a1, 1e-12);
+    for (size_t i = 0; i + 1 < ps.size(); ++i) {
+      const JointState e = eval_piece(ps[i], ps[i].dt);
+      EXPECT_NEAR(e.q, ps[i + 1].q, 1e-12);
+      EXPECT_NEAR(e.dq, ps[i + 1].dq, 1e-10);
+      EXPECT_NEAR(e.ddq, ps[i + 1].ddq, 1e-8);
+      if (ps[i + 1].jerk == 0) ++plateaus;
+    }
+    const JointState e = eval_piece(ps.back(), ps.back().dt);
+    EXPECT_NEAR(e.dq, v2, 1e-12);
+    EXPECT_NEAR(e.ddq, a2, 1e-9);
+    EXPECT_NEAR(ps.back().t0 + ps.back().dt, te, 1e-15);
+    const PieceExtrema x = piece_extrema(ps);
+    EXPECT_LE(x.ddq_abs, A * (1 + 1e-12));
+    EXPECT_LE(x.jerk_abs, J);
+    const RampSpan span = ramp_span(v1, a1, v2, a2, A, J);
+    EXPECT_NEAR(span.duration, te - 0.25, 1e-15);
+    EXPECT_NEAR(span.displacement, e.q - 0.1, 1e-12);
+    // never faster than changing the acceleration alone, or the velocity at the limit A
+    EXPECT_GE(te - 0.25, std::abs(a2 - a1) / J - 1e-15);
+    EXPECT_GE(te - 0.25, std::abs(v2 - v1) / A - 1e-12);
+  }
+  EXPECT_GT(plateaus, 100);
+  for (const double dv : {1e-3, 0.5, 3.0}) {  // zero accelerations: append_ramp's pieces
+    std::vector<Piece> a, b;
+    append_ramp(a, 0, 0, 0.2, 0.2 + dv, A, J);
+    append_ramp_acc(b, 0, 0, 0.2, 0, 0.2 + dv, 0, A, J);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].dt, b[i].dt);
+  }
+}
+
+// The approach family ending at a release acceleration: every member lands exactly on
+// (d, vr, ar) with the durations it states.
+TEST(JerkProfile, ApproachEndsAtTheReleaseAcceleration) {
+  std::mt19937_64 rng(1222);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const JointDynLimits lim{2.175, 15, 7500};
+  int members = 0;
+  for (int k = 0; k < 500; ++k) {
+    const double d = 2 * U(rng), vr = 0.9 * lim.v * U(rng), ar = 0.5 * lim.a * U(rng);
+    const auto cands = approach_candidates(d, vr, lim, ar);
+    ASSERT_FALSE(cands.empty()) << d << " " << vr << " " << ar;
+    for (const ApproachShape& c : cands) {
+      std::vector<Piece> ps;
+      const double te = append_approach(ps, 0, 0.3, vr, c, lim, ar);
+      const JointState e = eval_piece(ps.back(), ps.back().dt);
+      EXPECT_NEAR(te, c.duration, 1e-12);
+      EXPECT_NEAR(e.q, 0.3 + d, 1e-9) << d << " " << vr << " " << ar;
+      EXPECT_NEAR(e.dq, vr, 1e-12);
+      EXPECT_NEAR(e.ddq, ar, 1e-9);
+      EXPECT_LE(piece_extrema(ps).jerk_abs, lim.j);
+      ++members;
+    }
+  }
+  EXPECT_GE(members, 500);
 }
 
 TEST(JerkProfile, LowerBoundIsBelowEveryCandidateAndReachesTarget) {
@@ -288,6 +365,92 @@ TEST(Trajectory, RandomReleasesJointLimitsOnly) {
   if (!brake_ratio.empty())
     std::printf("proportional braking in %d; its duration / the per-joint fastest stop: median %.3f, max %.3f\n",
                 proportional, brake_ratio[brake_ratio.size() / 2], brake_ratio.back());
+}
+
+// Release states with a release acceleration (up to 40 % of each joint's limit): the trajectory
+// passes through (q, dq, ddq) exactly at the release and holds every joint limit, with the
+// proportional braking and with each joint's fastest stop.
+TEST(Trajectory, RandomReleasesWithReleaseAcceleration) {
+  std::mt19937_64 rng(4242);
+  std::uniform_real_distribution<double> U(-1, 1);
+  PlanOptions o;
+  o.cartesian = false;
+  PlanOptions per_joint_o = o;
+  per_joint_o.proportional_brake = false;
+  const Planner planner(arm().chain, arm().lim, o), per_joint(arm().chain, arm().lim, per_joint_o);
+  int planned = 0, proportional = 0;
+  for (Release r : random_releases(60, 777)) {
+    for (int i = 0; i < 7; ++i) r.ddq[i] = 0.4 * arm().lim.ddq_max[i] * U(rng);
+    for (const Planner* p : {&planner, &per_joint}) {
+      ThrowTrajectory tr;
+      try {
+        tr = p->plan(ready(), r.q, r.dq, r.ddq);
+      } catch (const Error& e) {
+        EXPECT_EQ(e.code(), Exit::no_solution) << e.what();
+        continue;
+      }
+      ++planned;
+      proportional += tr.brake_proportional;
+      check_joint_limits(tr, ready(), r);
+      EXPECT_GE(tr.approach(), tr.approach_bound - 1e-12);
+    }
+  }
+  EXPECT_GE(planned, 60);
+  EXPECT_GE(proportional, 20);
+  std::printf("with a release acceleration: %d planned, %d with proportional braking\n", planned, proportional);
+  // a release acceleration at the joint's limit is refused
+  Release r = random_releases(1, 5).front();
+  r.ddq[2] = arm().lim.ddq_max[2];
+  EXPECT_THROW(planner.plan(ready(), r.q, r.dq, r.ddq), ValueError);
+}
+
+// The chosen release acceleration, checked by KDL (not the planner's chain): the tip's
+// acceleration d/dt (J(q) dq) by central differences along q + dq t + ddq t^2 / 2 is within the
+// Cartesian limit and does not point along the release velocity; each joint within its share of
+// its limit; zero whenever q̈ = 0 already holds.
+TEST(ReleaseAcceleration, MeetsTheLimitsAndTheReleaseCondition) {
+  const TipMotionModel tip(arm().chain);
+  Kinematics kin(arm().robot);
+  const ArmLimits& L = arm().lim;
+  int kept = 0, fixed = 0, limits_fixed = 0, failed = 0;
+  std::vector<Release> states = random_releases(400, 31);
+  for (Release& r : states)
+    if (&r - states.data() >= 200) r.dq *= 1.4;  // up to 98 % of the speed limits: J̇ q̇ over the limit
+  for (const Release& r : states) {
+    const ReleaseAcceleration ra = choose_release_acceleration(tip, L, r.q, r.dq);
+    if (!ra.ok()) {
+      ++failed;
+      EXPECT_NE(ra.failure.find("no release joint acceleration"), std::string::npos);
+      EXPECT_EQ(ra.failure.find(','), std::string::npos);
+      continue;
+    }
+    const auto twist = [&](double t) {
+      const Eigen::VectorXd q = r.q + r.dq * t + ra.ddq * (t * t / 2), dq = r.dq + ra.ddq * t;
+      Eigen::Isometry3d pose;
+      Eigen::Matrix<double, 6, 1> tw;
+      kin.pose_and_twist(q, dq, pose, tw);
+      return tw;
+    };
+    const double h = 1e-5;
+    const Eigen::Matrix<double, 6, 1> rate = (twist(h) - twist(-h)) / (2 * h);
+    const Eigen::Vector3d v = twist(0).head<3>(), a = rate.head<3>();
+    EXPECT_LE(a.norm(), L.cart_a * (1 + 1e-6));
+    EXPECT_LE(rate.tail<3>().norm(), L.rot_a * (1 + 1e-6));
+    EXPECT_LE(a.dot(v.normalized()), 1e-6);
+    EXPECT_NEAR((a - ra.a).norm(), 0, 1e-5);
+    for (int i = 0; i < 7; ++i) EXPECT_LE(std::abs(ra.ddq[i]), kReleaseJointShare * L.ddq_max[i] * (1 + 1e-12));
+    if (ra.ddq.isZero()) {
+      ++kept;
+    } else {
+      ++fixed;
+      limits_fixed += ra.limits_fix;
+    }
+  }
+  std::printf("release acceleration: %d kept zero, %d chosen (%d for a Cartesian limit), %d none\n", kept, fixed,
+              limits_fixed, failed);
+  EXPECT_GT(kept, 0);
+  EXPECT_GT(fixed, 20);
+  EXPECT_GT(limits_fixed, 0);
 }
 
 TEST(Trajectory, RandomReleasesCartesianLimits) {
@@ -588,7 +751,9 @@ TEST(TrajectoryFile, RoundTrip) {
       rec.start = ready();
       rec.q_r = r.q;
       rec.dq_r = r.dq * 0.4;
-      rec.tr = planner.plan(rec.start, rec.q_r, rec.dq_r);
+      if (row % 2 == 0) rec.ddq_r = 0.2 * arm().lim.ddq_max.cwiseProduct(Eigen::VectorXd::LinSpaced(7, -1, 1));
+      rec.tr = rec.ddq_r.size() ? planner.plan(rec.start, rec.q_r, rec.dq_r, rec.ddq_r)
+                                : planner.plan(rec.start, rec.q_r, rec.dq_r);
       recs.push_back(rec);
     } catch (const Error&) {
     }
@@ -612,6 +777,10 @@ TEST(TrajectoryFile, RoundTrip) {
     EXPECT_EQ(f.records[k].row, recs[k].row);
     EXPECT_EQ(f.records[k].tr.t_release, recs[k].tr.t_release);
     EXPECT_EQ((f.records[k].dq_r - recs[k].dq_r).norm(), 0);
+    // the release acceleration: as written, zero where none was given
+    const Eigen::VectorXd want = recs[k].ddq_r.size() ? recs[k].ddq_r : Eigen::VectorXd::Zero(7);
+    EXPECT_EQ((f.records[k].ddq_r - want).norm(), 0);
+    EXPECT_NEAR((f.records[k].tr.at(f.records[k].tr.t_release).ddq - want).norm(), 0, 1e-9);
     for (double t = 0; t < recs[k].tr.t_end; t += 0.01)
       EXPECT_EQ((f.records[k].tr.at(t).q - recs[k].tr.at(t).q).norm(), 0);
   }

@@ -98,7 +98,8 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts, const cli::SceneO
   std::fputs(
       "                           [the robot, profile and chain the hedgehog was built for]\n"
       "\nOutput:\n"
-      "      --throwset FILE      the planned release states (last joint as rolled) as a THROWSET\n"
+      "      --throwset FILE      the planned release states (last joint as rolled, with ddq) as a\n"
+      "                           THROWSET\n"
       "      --samples FILE       1 kHz samples of every planned throw (throw-traj's columns)\n"
       "      --rows FILE          the rows to FILE (written atomically) instead of stdout\n"
       "      --format F           rows and samples as csv or jsonl [csv]\n",
@@ -346,6 +347,7 @@ int body(int argc, char** argv) {
     rec.start = start;
     rec.q_r = t.q_r;
     rec.dq_r = t.dq_r;
+    rec.ddq_r = t.ddq_r;
     rec.target = plans[i].target;
     rec.tr = t.tr;
     recs.push_back(std::move(rec));
@@ -354,6 +356,7 @@ int body(int argc, char** argv) {
     r.status = q::Status::ok;
     q::QueryThrow thr = t.release;
     thr.q = t.q_r;
+    thr.ddq = t.ddq_r;
     r.throws.push_back(thr);
     releases.push_back(std::move(r));
   }

@@ -42,18 +42,21 @@ namespace tj = throwkit::trajectory;
 
 void usage(std::FILE* out, const cli::OutputOptions& std_opts, const cli::SceneOptions& scene_opts) {
   std::fputs(
-      "Usage: throw-traj (-i FILE [--row K] | --q LIST --dq LIST) [-o FILE] [--csv FILE] [options]\n"
+      "Usage: throw-traj (-i FILE [--row K] | --q LIST --dq LIST [--ddq LIST]) [-o FILE] [options]\n"
       "Plans, for each release state, a trajectory from a start configuration at rest to the\n"
-      "release state (q, dq) exactly at the release instant, then braking to rest, within the joint\n"
-      "position, velocity, acceleration and jerk limits at every instant and the tip's Cartesian\n"
+      "release state (q, dq, ddq) exactly at the release instant, then braking to rest, within the\n"
+      "joint position, velocity, acceleration and jerk limits at every instant and the tip's Cartesian\n"
       "translation and rotation velocity, acceleration and jerk limits of the limits profile.\n"
       "\n"
-      "  -i, --input FILE         THROWSET .tkb (array 'throws', columns q1..qN, dq1..dqN, and\n"
-      "                           target_x, target_y, target_z when present) or FLIPSET (array\n"
-      "                           'flips'), columns read by name; one trajectory a row\n"
+      "  -i, --input FILE         THROWSET .tkb (array 'throws', columns q1..qN, dq1..dqN and,\n"
+      "                           when present, ddq1..ddqN, target_x, target_y, target_z) or\n"
+      "                           FLIPSET (array 'flips'), columns read by name; one trajectory\n"
+      "                           a row\n"
       "      --row K              only row K of the input (0-based) [every row]\n"
       "      --q LIST             one release configuration q1,...,qN [rad] (with --dq)\n"
       "      --dq LIST            its release joint velocities [rad/s]\n"
+      "      --ddq LIST           its release joint accelerations, each below its limit [rad/s^2]\n"
+      "                           [0,...]\n"
       "      --start LIST         start configuration, at rest [rad] [the ready pose\n"
       "                           0,-pi/4,0,-3pi/4,0,pi/2,pi/4 for 7 joints, else mid-range]\n",
       out);
@@ -95,13 +98,14 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts, const cli::SceneO
 }
 
 int body(int argc, char** argv) {
-  enum { kRow = 1000, kQ, kDq, kStart, kCsv, kRate, kDelay, kNoCart, kSelect, kFormat, kRoll };
+  enum { kRow = 1000, kQ, kDq, kDdq, kStart, kCsv, kRate, kDelay, kNoCart, kSelect, kFormat, kRoll };
   cli::RobotOptions robot_opts;
   cli::SceneOptions scene_opts(true);
   cli::OutputOptions std_opts("TRAJECTORY .tkb with every planned throw [none]", "no progress bar or per-throw lines on stderr");
   cli::OptionParser args("throw-traj",
                          {{"input", required_argument, 'i'}, {"row", required_argument, kRow},
                           {"q", required_argument, kQ}, {"dq", required_argument, kDq},
+                          {"ddq", required_argument, kDdq},
                           {"start", required_argument, kStart}, {"csv", required_argument, kCsv},
                           {"samples", required_argument, kCsv}, {"format", required_argument, kFormat},
                           {"rate", required_argument, kRate}, {"release-delay", required_argument, kDelay},
@@ -109,7 +113,7 @@ int body(int argc, char** argv) {
                           {"roll", required_argument, kRoll}},
                          {&robot_opts, &scene_opts, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); }, "i:");
 
-  std::string input, csv, qtext, dqtext, starttext, delay_text;
+  std::string input, csv, qtext, dqtext, ddqtext, starttext, delay_text;
   long row = -1;
   double rate = 1000, delay = 0;
   bool cartesian = true, select = false, have_format = false;
@@ -123,6 +127,7 @@ int body(int argc, char** argv) {
       case kRow: row = cli::parse_int("--row", arg, 0, 1L << 40); break;
       case kQ: qtext = arg; break;
       case kDq: dqtext = arg; break;
+      case kDdq: ddqtext = arg; break;
       case kStart: starttext = arg; break;
       case kCsv: csv = cli::output_path("--samples", arg); break;
       case kRate: rate = cli::parse_double("--rate", arg); break;
@@ -152,6 +157,7 @@ int body(int argc, char** argv) {
   if (input.empty() == qtext.empty()) throw usage_error("give either -i FILE or --q LIST --dq LIST (see --help)");
   if (!qtext.empty() && dqtext.empty()) throw usage_error("--q needs --dq (see --help)");
   if (qtext.empty() && !dqtext.empty()) throw usage_error("--dq needs --q (see --help)");
+  if (qtext.empty() && !ddqtext.empty()) throw usage_error("--ddq needs --q and --dq (see --help)");
   const std::string& output = std_opts.output;
   const bool quiet = std_opts.quiet;
   if (row >= 0 && input.empty()) throw usage_error("--row needs -i FILE (see --help)");
@@ -181,6 +187,11 @@ int body(int argc, char** argv) {
     tj::ReleaseRow r;
     r.q = Eigen::Map<const Eigen::VectorXd>(q.data(), n);
     r.dq = Eigen::Map<const Eigen::VectorXd>(dq.data(), n);
+    r.ddq = Eigen::VectorXd::Zero(n);
+    if (!ddqtext.empty()) {
+      const std::vector<double> ddq = cli::parse_list("--ddq", ddqtext, n);
+      r.ddq = Eigen::Map<const Eigen::VectorXd>(ddq.data(), n);
+    }
     r.target.setConstant(std::nan(""));
     rows.push_back(r);
   } else {
@@ -222,10 +233,11 @@ int body(int argc, char** argv) {
     rec.start = start;
     rec.q_r = r.q;
     rec.dq_r = r.dq;
+    rec.ddq_r = r.ddq;
     rec.target = r.target;
     try {
       if (r.ball && (roll == "drift" || (roll == "auto" && !input.empty()))) {
-        tj::RolledPlan p = tj::plan_rolled(planner, chain, start, r.q, r.dq, tj::kStandardGravity);
+        tj::RolledPlan p = tj::plan_rolled(planner, chain, start, r.q, r.dq, tj::kStandardGravity, r.ddq);
         rec.tr = std::move(p.tr);
         rec.q_r = p.q_r;
         if (p.roll == tj::Roll::turned) ++turned;
@@ -236,7 +248,7 @@ int body(int argc, char** argv) {
                          r.row, p.drift_tip.x(), p.drift_tip.y(), p.drift_tip.z());
         }
       } else {
-        rec.tr = planner.plan(start, r.q, r.dq);
+        rec.tr = planner.plan(start, r.q, r.dq, r.ddq);
       }
     } catch (const Error& e) {
       // a single --q/--dq state ends the run with its own status; the start is the caller's for

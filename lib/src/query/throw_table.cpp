@@ -50,11 +50,13 @@ std::vector<Cell> row_cells(const TargetResult& r, const QueryThrow* t, int dof,
   return f;
 }
 
-std::vector<std::string> throwset_columns(int dof, bool mobile) {
+std::vector<std::string> throwset_columns(int dof, bool mobile, bool without_ddq) {
   std::vector<std::string> c = {"target_index"};
   for (const auto& s : row_columns(dof, mobile))
     if (s != "status") c.push_back(s);
   c.insert(c.end(), {"landing_speed", "max_speed", "slot", "brt_row"});
+  if (!without_ddq)
+    for (int i = 1; i <= dof; ++i) c.push_back("ddq" + std::to_string(i));
   return c;
 }
 
@@ -65,6 +67,7 @@ void append_throwset_row(std::vector<double>& table, long target_index, const Ta
   table.push_back(static_cast<double>(r.n_candidates));
   for (double v : throw_numbers(t, mobile)) table.push_back(v);
   table.insert(table.end(), {t.landing_speed, t.max_speed, static_cast<double>(t.slot), static_cast<double>(t.brt_row)});
+  for (Eigen::Index i = 0; i < t.dq.size(); ++i) table.push_back(t.ddq.size() == t.dq.size() ? t.ddq[i] : 0.0);
 }
 
 }  // namespace throwkit::query

@@ -18,7 +18,8 @@ tkb::Schema make() {
       {"throws", tkb::DType::f64, 2, "[N, C]", {},
        "`target_index`, `target_x..z` [m], `n_candidates`, `q1..qn` [rad], `dq1..dqn` [rad/s], `release_x..z` [m], "
        "`vel_x..z` [m/s], `flight_time` [s], `land_err` [m], `margin` [m/s], `peak_dq_ratio`, (`base_x`, `base_y` [m] "
-       "for method mobile), `landing_speed` [m/s], `max_speed` [m/s], `slot`, `brt_row`",
+       "for method mobile), `landing_speed` [m/s], `max_speed` [m/s], `slot`, `brt_row`, `ddq1..ddqn` [rad/s^2] "
+       "(the release joint acceleration: throw-plan's, zero from hedgehog-query; files without it read as zero)",
        "", "one row per throw: the targets in input order (`target_index`, 0-based), each target's throws best first"},
   };
   const std::vector<tkb::KeySpec> keys = {
@@ -105,7 +106,7 @@ void write_throwset(const std::string& path, const ThrowsetRun& run, const std::
   w.set_meta("dof", static_cast<long>(dof));
   w.set_meta("targets", static_cast<long>(results.size()));
   w.set_meta("rows", rows);
-  w.set_meta("units", "target,release,base [m]; q [rad]; dq [rad/s]; vel,margin,landing_speed,max_speed [m/s]; "
+  w.set_meta("units", "target,release,base [m]; q [rad]; dq [rad/s]; ddq [rad/s^2]; vel,margin,landing_speed,max_speed [m/s]; "
                       "flight_time [s]; land_err [m]");
   w.add_array<double>("throws", table.data(), {static_cast<int64_t>(rows), static_cast<int64_t>(cols.size())}, cols);
   w.write(path);
@@ -118,7 +119,7 @@ ThrowsetFile read_throwset(const std::string& path) {
   t.columns = a.columns;
   t.dof = static_cast<int>(t.file.meta_double("dof"));
   const bool mobile = t.file.meta_required("method") == "mobile";
-  if (t.dof < 1 || t.columns != throwset_columns(t.dof, mobile))
+  if (t.dof < 1 || (t.columns != throwset_columns(t.dof, mobile) && t.columns != throwset_columns(t.dof, mobile, true)))
     throw file_error(path, "array 'throws' does not have the columns of a THROWSET with dof " + std::to_string(t.dof));
   t.throws = reinterpret_cast<const double*>(t.file.payload(a));
   return t;

@@ -29,10 +29,11 @@ std::vector<ReleaseRow> read_release_states(const std::string& path, const Robot
     }
     return it - a.columns.begin();
   };
-  std::vector<long> cq(dof), cdq(dof);
+  std::vector<long> cq(dof), cdq(dof), cddq(dof);
   for (int i = 0; i < dof; ++i) {
     cq[i] = col("q" + std::to_string(i + 1), true);
     cdq[i] = col("dq" + std::to_string(i + 1), true);
+    cddq[i] = col("ddq" + std::to_string(i + 1), false);
   }
   const long tx = col("target_x", false), ty = col("target_y", false), tz = col("target_z", false);
   const auto M = f.matrix<double>(array);
@@ -46,12 +47,14 @@ std::vector<ReleaseRow> read_release_states(const std::string& path, const Robot
     t.ball = f.kind() == kKindThrowset;
     t.q.resize(dof);
     t.dq.resize(dof);
+    t.ddq.resize(dof);
     for (int i = 0; i < dof; ++i) {
       t.q[i] = M(r, cq[i]);
       t.dq[i] = M(r, cdq[i]);
-      if (!std::isfinite(t.q[i]) || !std::isfinite(t.dq[i]))
+      t.ddq[i] = cddq[i] >= 0 ? M(r, cddq[i]) : 0;
+      if (!std::isfinite(t.q[i]) || !std::isfinite(t.dq[i]) || !std::isfinite(t.ddq[i]))
         throw file_error(path, "row " + std::to_string(r) + ": q" + std::to_string(i + 1) + "/dq" +
-                                   std::to_string(i + 1) + " is not finite");
+                                   std::to_string(i + 1) + "/ddq" + std::to_string(i + 1) + " is not finite");
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
     t.target = {tx >= 0 ? M(r, tx) : nan, ty >= 0 ? M(r, ty) : nan, tz >= 0 ? M(r, tz) : nan};

@@ -38,10 +38,11 @@ TrajectoryMeta trajectory_meta_for(const RobotModel& robot, const std::string& l
   return m;
 }
 
-std::vector<std::string> trajectory_throw_columns(int dof) {
+std::vector<std::string> trajectory_throw_columns(int dof, bool without_ddq) {
   std::vector<std::string> c(kScalarCols, kScalarCols + kScalars);
-  for (const char* g : {"start", "q", "dq"})
-    for (int i = 1; i <= dof; ++i) c.push_back(g + std::to_string(i));
+  for (const char* g : {"start", "q", "dq", "ddq"})
+    if (!(without_ddq && std::string(g) == "ddq"))
+      for (int i = 1; i <= dof; ++i) c.push_back(g + std::to_string(i));
   return c;
 }
 
@@ -59,7 +60,8 @@ tkb::SchemaWriter make_trajectory_writer(const std::vector<TrajectoryRecord>& re
                                 t.release_push, t.release_push_time, t.brake_proportional ? 1.0 : 0.0, t.peaks.v, t.peaks.a, t.peaks.j,
                                 t.peaks.w, t.peaks.dw, t.peaks.ddw, r.target.x(), r.target.y(), r.target.z()};
     rows.insert(rows.end(), v, v + kScalars);
-    for (const Eigen::VectorXd* x : {&r.start, &r.q_r, &r.dq_r}) rows.insert(rows.end(), x->data(), x->data() + n);
+    const Eigen::VectorXd ddq = r.ddq_r.size() == n ? r.ddq_r : Eigen::VectorXd::Zero(n);
+    for (const Eigen::VectorXd* x : {&r.start, &r.q_r, &r.dq_r, &ddq}) rows.insert(rows.end(), x->data(), x->data() + n);
     for (int i = 0; i < n; ++i)
       for (const Piece& p : t.joints[i])
         pieces.insert(pieces.end(), {static_cast<double>(k), static_cast<double>(i + 1), p.t0, p.dt, p.q,
@@ -109,7 +111,8 @@ TrajectoryFile read_trajectory_file(const std::string& path) {
   const int n = static_cast<int>(dof_d);
   const auto& ti = f.require("throws", tkb::DType::f64, 2);
   const std::vector<std::string> want = trajectory_throw_columns(n);
-  if (ti.columns != want)
+  const bool has_ddq = ti.columns == want;
+  if (!has_ddq && ti.columns != trajectory_throw_columns(n, true))
     throw file_error(path, "array 'throws' does not have the " + std::to_string(want.size()) +
                                " columns of a " + std::to_string(n) + "-joint trajectory file");
   const auto& pi = f.require("pieces", tkb::DType::f64, 2);
@@ -144,6 +147,7 @@ TrajectoryFile read_trajectory_file(const std::string& path) {
     r.start = T.row(k).segment(kScalars, n).transpose();
     r.q_r = T.row(k).segment(kScalars + n, n).transpose();
     r.dq_r = T.row(k).segment(kScalars + 2 * n, n).transpose();
+    r.ddq_r = has_ddq ? Eigen::VectorXd(T.row(k).segment(kScalars + 3 * n, n).transpose()) : Eigen::VectorXd::Zero(n);
     t.joints.assign(n, {});
   }
   for (Eigen::Index p = 0; p < P.rows(); ++p) {

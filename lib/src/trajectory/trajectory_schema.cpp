@@ -11,11 +11,12 @@ namespace {
 tkb::Schema make() {
   using tkb::MetaType;
   const std::vector<tkb::ArraySpec> arrays = {
-      {"throws", tkb::DType::f64, 2, "[N, 24 + 3n]", {},
+      {"throws", tkb::DType::f64, 2, "[N, 24 + 4n]", {},
        "`throw, t_release, t_end, t_gripper, t_start_pad, approach, braking, approach_bound, approach_joint_only, "
        "scale_approach, scale_brake, slowest_joint, release_push, release_push_time, brake_proportional, peak_v, "
-       "peak_a, peak_j, peak_w, peak_dw, peak_ddw, target_x, target_y, target_z, start1..n, q1..n, dq1..n`",
-       "", "one summary row per planned throw (times [s], peaks of the tip, start and release state)"},
+       "peak_a, peak_j, peak_w, peak_dw, peak_ddw, target_x, target_y, target_z, start1..n, q1..n, dq1..n, ddq1..n`",
+       "", "one summary row per planned throw (times [s], peaks of the tip, start and release state with its "
+       "joint accelerations [rad/s^2]; files without `ddq1..n` read as zero release acceleration)"},
       {"pieces", tkb::DType::f64, 2, "[P, 8]",
        {{"throw", "", "0-based row of `throws`"},
         {"joint", "", "1-based joint"},

@@ -53,6 +53,7 @@ struct QueryThrow : Throw {
   double raw_margin = 0;    //!< vmax(slot) - speed of the BRT state [m/s]
   Eigen::Vector2d base = Eigen::Vector2d::Zero();  //!< base position (mobile) [m]
   double travel = 0;        //!< base travel from the origin (mobile) [m]
+  Eigen::VectorXd ddq;      //!< release joint acceleration [rad/s^2]: throw-plan's; empty (zero) from the query
 };
 
 //! The answer for one target.

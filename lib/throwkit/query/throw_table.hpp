@@ -22,8 +22,9 @@ std::vector<std::string> row_columns(int dof, bool mobile);
 std::vector<Cell> row_cells(const TargetResult& r, const QueryThrow* t, int dof, bool mobile);
 
 //! Columns of THROWSET's `throws` array: target_index, then every numeric column of the row
-//! (status dropped), landing_speed, max_speed, slot, brt_row.
-std::vector<std::string> throwset_columns(int dof, bool mobile);
+//! (status dropped), landing_speed, max_speed, slot, brt_row, ddq1..n (without_ddq: the columns
+//! of files written before the release acceleration, read as ddq = 0).
+std::vector<std::string> throwset_columns(int dof, bool mobile, bool without_ddq = false);
 //! Appends one `throws` row.
 void append_throwset_row(std::vector<double>& table, long target_index, const TargetResult& r, const QueryThrow& t,
                          bool mobile);

@@ -1,6 +1,6 @@
 // Release states read from a file: a THROWSET .tkb (hedgehog-query's output, array `throws`) or a
 // FLIPSET (flip-solve's, array `flips`), f64 rows x C, columns read by name (q1..qN, dq1..dqN,
-// optional target_x, target_y, target_z).
+// optional ddq1..ddqN and target_x, target_y, target_z).
 #pragma once
 
 #include <string>
@@ -19,6 +19,7 @@ using query::kKindThrowset;  // the kind hedgehog-query writes (query/throw_tabl
 struct ReleaseRow {
   long row = 0;  //!< 0-based row in the file
   Eigen::VectorXd q, dq;  //!< release state [rad, rad/s]
+  Eigen::VectorXd ddq;    //!< release acceleration [rad/s^2] (columns ddq1..N; zero without them)
   Eigen::Vector3d target;  //!< target point [m] (NaN when the file has no target columns)
   bool ball = true;        //!< a point-mass throw (THROWSET); false for a FLIPSET's bottle flip
 };

@@ -37,12 +37,14 @@ TrajectoryMeta trajectory_meta_for(const RobotModel& robot, const std::string& l
 struct TrajectoryRecord {
   long row = 0;  //!< row of the input THROWSET (0 for a single --q/--dq state)
   Eigen::VectorXd start, q_r, dq_r;  //!< start at rest, release state [rad, rad/s]
+  Eigen::VectorXd ddq_r;  //!< release acceleration [rad/s^2] (empty: zero)
   Eigen::Vector3d target = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  //!< [m]
   ThrowTrajectory tr;
 };
 
-//! Column names of the `throws` summary table for DOF joints, in order.
-std::vector<std::string> trajectory_throw_columns(int dof);
+//! Column names of the `throws` summary table for DOF joints, in order (without_ddq: those of
+//! files written before the release acceleration, which read as ddq = 0).
+std::vector<std::string> trajectory_throw_columns(int dof, bool without_ddq = false);
 
 //! Builds the file: arrays `throws` (one summary row per record) and `pieces` (rows throw index,
 //! joint, t0, dt, q, dq, ddq, jerk); metadata of `meta` plus dof, version, count.
