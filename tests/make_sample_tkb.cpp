@@ -9,6 +9,10 @@
 //   cube   u8  [2, 3, 4]              (11 k) mod 256
 //   scalar f64 []                     9.81
 //   empty  f64 [0, 3] columns x,y,z
+// Or a copy of a file with values changed, written with a valid checksum (for tests of what the
+// readers check beyond the checksum):
+//   make_sample_tkb OUT --from IN [--set ARRAY,ROW,COLUMN,VALUE]... [--meta KEY=VALUE]...
+// COLUMN is a column name of a 2-D f64 array, VALUE any number strtod reads (nan, inf, 1e300).
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -20,13 +24,95 @@
 #include "throwkit/core/error.hpp"
 #include "throwkit/io/tkb.hpp"
 
+namespace {
+
+namespace tkb = throwkit::tkb;
+
+struct SetValue {
+  std::string array, column;
+  long row = 0;
+  double value = 0;
+};
+
+template <class T>
+void copy_array(tkb::Writer& w, const tkb::File& f, const tkb::ArrayInfo& a) {
+  std::vector<T> v(static_cast<std::size_t>(a.elements()));
+  if (!v.empty()) std::memcpy(v.data(), f.payload(a), v.size() * sizeof(T));
+  w.add_array(a.name, v.data(), a.shape, a.columns);
+}
+
+int copy_with_changes(const std::string& in, const std::string& out, const std::vector<SetValue>& sets,
+                      const std::vector<std::pair<std::string, std::string>>& metas) {
+  const tkb::File f = tkb::File::open(in);
+  tkb::Writer w(f.kind());
+  for (const auto& [k, v] : f.metadata()) w.set_meta(k, v);
+  for (const auto& [k, v] : metas) w.set_meta(k, v);
+  for (const tkb::ArrayInfo& a : f.arrays()) {
+    std::vector<SetValue> mine;
+    for (const SetValue& s : sets)
+      if (s.array == a.name) mine.push_back(s);
+    if (mine.empty()) {
+      switch (a.dtype) {
+        case tkb::DType::f64: copy_array<double>(w, f, a); break;
+        case tkb::DType::f32: copy_array<float>(w, f, a); break;
+        case tkb::DType::i32: copy_array<int32_t>(w, f, a); break;
+        case tkb::DType::i64: copy_array<int64_t>(w, f, a); break;
+        case tkb::DType::u8: copy_array<uint8_t>(w, f, a); break;
+      }
+      continue;
+    }
+    if (a.dtype != tkb::DType::f64 || a.shape.size() != 2) {
+      std::fprintf(stderr, "make_sample_tkb: --set: array '%s' is not a 2-D f64 table\n", a.name.c_str());
+      return 2;
+    }
+    std::vector<double> v(static_cast<std::size_t>(a.elements()));
+    if (!v.empty()) std::memcpy(v.data(), f.payload(a), v.size() * sizeof(double));
+    for (const SetValue& s : mine) {
+      long col = -1;
+      for (std::size_t c = 0; c < a.columns.size(); ++c)
+        if (a.columns[c] == s.column) col = static_cast<long>(c);
+      if (col < 0 || s.row < 0 || s.row >= a.shape[0]) {
+        std::fprintf(stderr, "make_sample_tkb: --set: no row %ld, column '%s' in '%s'\n", s.row, s.column.c_str(),
+                     a.name.c_str());
+        return 2;
+      }
+      v[static_cast<std::size_t>(s.row * a.shape[1] + col)] = s.value;
+    }
+    w.add_array(a.name, v.data(), a.shape, a.columns);
+  }
+  w.write(out);
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  namespace tkb = throwkit::tkb;
-  std::string out, kind = tkb::kKindBrt;
+  std::string out, kind = tkb::kKindBrt, from;
+  std::vector<SetValue> sets;
+  std::vector<std::pair<std::string, std::string>> metas;
   long rows = 5;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
-    if (a == "--kind" && i + 1 < argc) {
+    if (a == "--from" && i + 1 < argc) {
+      from = argv[++i];
+    } else if (a == "--set" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      const std::size_t c1 = v.find(','), c2 = v.find(',', c1 + 1), c3 = v.find(',', c2 + 1);
+      if (c1 == std::string::npos || c2 == std::string::npos || c3 == std::string::npos) {
+        std::fprintf(stderr, "make_sample_tkb: --set ARRAY,ROW,COLUMN,VALUE\n");
+        return 2;
+      }
+      sets.push_back({v.substr(0, c1), v.substr(c2 + 1, c3 - c2 - 1), std::strtol(v.c_str() + c1 + 1, nullptr, 10),
+                      std::strtod(v.c_str() + c3 + 1, nullptr)});
+    } else if (a == "--meta" && i + 1 < argc) {
+      const std::string v = argv[++i];
+      const std::size_t eq = v.find('=');
+      if (eq == std::string::npos) {
+        std::fprintf(stderr, "make_sample_tkb: --meta KEY=VALUE\n");
+        return 2;
+      }
+      metas.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+    } else if (a == "--kind" && i + 1 < argc) {
       kind = argv[++i];
     } else if (a == "--rows" && i + 1 < argc) {
       rows = std::strtol(argv[++i], nullptr, 10);
@@ -42,6 +128,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (!from.empty()) return copy_with_changes(from, out, sets, metas);
     tkb::Writer w(kind);
     w.set_meta("tool", "make_sample_tkb");
     w.set_meta("rows", rows);
