@@ -97,6 +97,29 @@ expect 2 'flip-solve: the result is not finite: ' flip-solve --q $Q --land-z -1e
 expect 2 'bottle-sim: --state: the ' bottle-sim --state 0,0,1e308,1e308,0,0 --t-end 1
 expect 2 'bottle-sim: --state: the ' bottle-sim --state 0,0,1e308,1e308,0,0 --t-end 1 --trajectory t.csv
 
+# ---- URDF bounds (issue 28): refused before the XML parser, in every tool that reads a URDF ------
+# 60,000 nested elements (about 420 KB) overflowed TinyXML's recursion (SIGSEGV); a million and
+# one elements are over the count bound; a 250-deep element in a real URDF is still read.
+/usr/bin/python3 - "$T" "$THROWKIT_SHARE/robots/panda.urdf" <<'PY'
+import sys
+t, panda = sys.argv[1], open(sys.argv[2]).read()
+open(t + "/deep.urdf", "w").write("<robot name='deep'>" + "<a>" * 60000 + "</a>" * 60000 + "</robot>\n")
+open(t + "/many.urdf", "w").write("<robot name='many'>" + "<a/>" * 1000001 + "</robot>\n")
+nest = "<x attr='a > b/'>" * 250 + "<!-- <y> --><![CDATA[<z>]]>" + "</x>" * 250
+open(t + "/nest250.urdf", "w").write(panda.replace("</robot>", nest + "</robot>", 1))
+PY
+TD=(--q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0)
+for u in deep many; do
+  [ $u = deep ] && why="deep.urdf: XML elements nested more than 256 deep" || why="many.urdf: more than 1000000 XML elements"
+  expect 3 "hedgehog-build: .*$why" hedgehog-build -o h.tkb --robot "$T/$u.urdf"
+  expect 3 "flip-solve: .*$why" flip-solve --q $Q --robot "$T/$u.urdf"
+  expect 3 "throw-traj: .*$why" throw-traj "${TD[@]}" -o x.tkb --robot "$T/$u.urdf"
+  # throw-sim compares the file's SHA-256 with the TRAJECTORY's first: one made for it
+  "$BIN/make_sample_tkb" "$T/tr_$u.tkb" --from "$T/tr1.tkb" --meta "robot_sha256=$(sha256sum <"$T/$u.urdf" | cut -d' ' -f1)"
+  expect 3 "throw-sim: .*$why" throw-sim -i "$T/tr_$u.tkb" --target 0.75,0,0.05 --robot "$T/$u.urdf"
+done
+expect 0 '' throw-traj "${TD[@]}" -q -o x.tkb --robot "$T/nest250.urdf"
+
 # ---- 3. streams ----------------------------------------------------------------------------------
 "$BIN/brt-gen" -o "$T/b.tkb" --land-vr 0.2:0.05:1.95 -q 2>"$T/err" || fail "brt-gen sample: $(cat "$T/err")"
 cp "$T/b.tkb" "$T/b0.tkb"

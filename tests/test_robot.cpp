@@ -142,6 +142,42 @@ TEST(RobotModel, NoMovableJoint) {
                    {"no revolute joint between 'panda_link8' and 'panda_grasptarget'"});
 }
 
+// The nesting scan before parsing (issue 28): markup that is no element (comments, CDATA,
+// declarations, quoted '>' and '/>' in attributes, empty elements) does not count; 256 levels are
+// read, 257 refused before TinyXML recurses into them.
+TEST(RobotModel, NestingBoundsBeforeParsing) {
+  std::FILE* in = std::fopen(kPanda.c_str(), "rb");
+  ASSERT_NE(in, nullptr);
+  std::string panda;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, in)) > 0;) panda.append(buf, n);
+  std::fclose(in);
+  const auto with = [&](const std::string& name, const std::string& inside) {
+    std::string text = panda;
+    text.insert(text.rfind("</robot>"), inside);
+    const std::string path = testing::TempDir() + name;
+    std::FILE* out = std::fopen(path.c_str(), "wb");
+    std::fwrite(text.data(), 1, text.size(), out);
+    std::fclose(out);
+    return path;
+  };
+  const auto repeat = [](const std::string& s, int n) {
+    std::string r;
+    for (int i = 0; i < n; ++i) r += s;
+    return r;
+  };
+  // <robot> is level 1: 254 more and the empty elements <y/> are 256 in all
+  const std::string ok = with("nest_ok.urdf", "<!DOCTYPE x [<!ENTITY e '<a>'>]>" + repeat("<x a='>' b=\"/>\">", 254) +
+                                                  "<!--" + repeat("<c>", 1000) + "--><![CDATA[" + repeat("<d>", 1000) +
+                                                  "]]><?pi <e> ?>" + repeat("<y/>", 1000) + repeat("</x>", 254));
+  EXPECT_EQ(RobotModel::load(ok, "panda_link0", "panda_grasptarget").dof(), 7);
+  const std::string deep = with("nest_deep.urdf", repeat("<x>", 256) + repeat("</x>", 256));
+  expect_bad_input([&] { RobotModel::load(deep, "panda_link0", "panda_grasptarget"); },
+                   {"nest_deep.urdf: XML elements nested more than 256 deep"});
+  std::remove(ok.c_str());
+  std::remove(deep.c_str());
+}
+
 TEST(LimitsProfile, PandaPublishedValues) {
   const LimitsProfile p = LimitsProfile::load(kShare + "/robots/panda.limits");
   const double acc[7] = {15, 7.5, 10, 12.5, 15, 20, 20};

@@ -24,7 +24,67 @@ namespace throwkit {
 
 namespace {
 
-
+// Refuses a document whose element nesting or element count is beyond the bounds, before the
+// XML parser (TinyXML, recursive per nesting level) sees it: a deep file would overflow its
+// stack. A conservative scan of the markup: comments, CDATA, processing instructions and
+// declarations are skipped, quoted attribute values may hold '<', '>' and '/'. What it cannot
+// make sense of (an unterminated construct) is left to the parser to reject.
+void check_xml_bounds(const std::string& path, const std::string& xml) {
+  const std::size_t n = xml.size();
+  std::size_t i = 0, depth = 0, max_depth = 0, elements = 0;
+  const auto skip_past = [&](std::size_t from, const char* end) {
+    const std::size_t e = xml.find(end, from);
+    return e == std::string::npos ? n : e + std::strlen(end);
+  };
+  // the '>' that closes a tag opened before `from`, outside quotes (and, for a declaration, its
+  // internal subset in [...]); n when there is none
+  const auto tag_end = [&](std::size_t from, bool subset) {
+    int brackets = 0;
+    char quote = 0;
+    for (std::size_t j = from; j < n; ++j) {
+      const char c = xml[j];
+      if (quote) {
+        if (c == quote) quote = 0;
+      } else if (c == '"' || c == '\'') {
+        quote = c;
+      } else if (subset && (c == '[' || c == ']')) {
+        brackets += c == '[' ? 1 : -1;
+      } else if (c == '>' && brackets <= 0) {
+        return j;
+      }
+    }
+    return n;
+  };
+  while (i < n) {
+    const std::size_t lt = xml.find('<', i);
+    if (lt == std::string::npos) break;
+    if (xml.compare(lt, 4, "<!--") == 0) {
+      i = skip_past(lt + 4, "-->");
+    } else if (xml.compare(lt, 9, "<![CDATA[") == 0) {
+      i = skip_past(lt + 9, "]]>");
+    } else if (xml.compare(lt, 2, "<?") == 0) {
+      i = skip_past(lt + 2, "?>");
+    } else if (xml.compare(lt, 2, "<!") == 0) {  // <!DOCTYPE ...[ internal subset ]>
+      i = tag_end(lt + 2, true) + 1;
+    } else if (xml.compare(lt, 2, "</") == 0) {
+      if (depth > 0) --depth;
+      i = skip_past(lt + 2, ">");
+    } else {
+      const std::size_t j = tag_end(lt + 1, false);
+      ++elements;
+      const bool empty_element = j < n && xml[j - 1] == '/';
+      max_depth = std::max(max_depth, depth + 1);
+      if (!empty_element) ++depth;
+      if (max_depth > static_cast<std::size_t>(kUrdfMaxDepth))
+        throw file_error(path, "XML elements nested more than " + std::to_string(kUrdfMaxDepth) +
+                                   " deep (byte " + std::to_string(lt) + "); refusing to parse it");
+      if (elements > static_cast<std::size_t>(kUrdfMaxElements))
+        throw file_error(path, "more than " + std::to_string(kUrdfMaxElements) +
+                                   " XML elements; refusing to parse it");
+      i = j + 1;
+    }
+  }
+}
 
 // Collects urdfdom's console_bridge errors so they end up in our one-line message instead of
 // being printed to stderr.
@@ -139,6 +199,7 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
   buf << in.rdbuf();
   if (in.bad()) throw file_error(urdf_path, "read error");
   const std::string xml = buf.str();
+  check_xml_bounds(urdf_path, xml);
   const urdf::ModelInterfaceSharedPtr model = parse_urdf(urdf_path, xml);
 
   for (const std::string* name : {&base_link, &tip_link})

@@ -55,12 +55,19 @@ struct ChainLink {
   std::vector<LinkCollision> collisions;
 };
 
+//! Bounds of what RobotModel::load reads (each beyond them a file_error, exit 3), checked on the
+//! text before the XML parser runs: the nesting depth of its elements and their count (a deeper
+//! file would overflow the recursive parser's stack; real robot descriptions nest under 10 deep).
+inline constexpr int kUrdfMaxDepth = 256;
+inline constexpr long kUrdfMaxElements = 1000000;
+
 //! A serial chain from a URDF. Immutable after load; share it between threads freely.
 class RobotModel {
  public:
   //! Loads URDF_PATH and builds the chain BASE_LINK -> TIP_LINK. Errors (file_error, exit 3):
   //! missing/malformed URDF, unknown link, tip not below base, a joint in the chain that is
-  //! neither revolute nor fixed, a revolute joint without position or velocity limits.
+  //! neither revolute nor fixed, a revolute joint without position or velocity limits, a file
+  //! beyond the bounds above (kUrdfMaxDepth, ...).
   static RobotModel load(const std::string& urdf_path, const std::string& base_link,
                          const std::string& tip_link);
 
