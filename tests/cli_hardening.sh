@@ -120,6 +120,29 @@ for u in deep many; do
 done
 expect 0 '' throw-traj "${TD[@]}" -q -o x.tkb --robot "$T/nest250.urdf"
 
+# ---- no exit 0 or 1 with a non-finite number (issue 28) -------------------------------------------
+# A URDF whose chain has a non-finite or absurd (beyond 1e3 m, rad, rad/s) origin or limit is a
+# bad input (3), never `inf` peaks with exit 0.
+P=$THROWKIT_SHARE/robots/panda.urdf
+bad_urdf() {  # NAME SED-EXPRESSION: panda.urdf with one change
+  sed "$2" "$P" >"$T/$1.urdf"; cmp -s "$P" "$T/$1.urdf" && fail "bad_urdf $1: sed changed nothing"
+}
+bad_urdf far 's|<origin xyz="0 0 0.333" rpy="0 0 0"/>|<origin xyz="0 0 1e300" rpy="0 0 0"/>|'
+bad_urdf nanxyz 's|<origin xyz="0 -0.316 0"|<origin xyz="0 nan 0"|'
+bad_urdf nanrpy 's|<origin xyz="0 -0.316 0" rpy="1.5707963267948966 0 0"|<origin xyz="0 -0.316 0" rpy="nan 0 0"|'
+bad_urdf km 's|<origin xyz="0.0825 0 0"|<origin xyz="1001 0 0"|'
+bad_urdf lower 's|lower="-2.8973" upper="2.8973" velocity="2.175"|lower="-1e300" upper="2.8973" velocity="2.175"|'
+bad_urdf vel 's|lower="-1.7628" upper="1.7628" velocity="2.175"|lower="-1.7628" upper="1.7628" velocity="1e300"|'
+expect 3 "throw-traj: .*far.urdf: joint 'panda_joint1' origin z is 1e+300 m, beyond +-1000 m" throw-traj "${TD[@]}" -o x.tkb --robot "$T/far.urdf"
+# (urdfdom itself refuses the text nan or inf)
+expect 3 "throw-traj: .*nanxyz.urdf: " throw-traj "${TD[@]}" -o x.tkb --robot "$T/nanxyz.urdf"
+expect 3 "throw-traj: .*nanrpy.urdf: " throw-traj "${TD[@]}" -o x.tkb --robot "$T/nanrpy.urdf"
+expect 3 "hedgehog-build: .*km.urdf: joint 'panda_joint4' origin x is 1001 m, beyond +-1000 m" hedgehog-build -o h.tkb --robot "$T/km.urdf"
+expect 3 "flip-solve: .*lower.urdf: bad joint limit: joint 'panda_joint1' position limit is -1e+300 rad" flip-solve --q $Q --robot "$T/lower.urdf"
+"$BIN/make_sample_tkb" "$T/tr_vel.tkb" --from "$T/tr1.tkb" --meta "robot_sha256=$(sha256sum <"$T/vel.urdf" | cut -d' ' -f1)"
+expect 3 "throw-sim: .*vel.urdf: bad joint limit: joint 'panda_joint2' velocity limit is 1e+300 rad/s" \
+  throw-sim -i "$T/tr_vel.tkb" --target 0.75,0,0.05 --robot "$T/vel.urdf"
+
 # ---- 3. streams ----------------------------------------------------------------------------------
 "$BIN/brt-gen" -o "$T/b.tkb" --land-vr 0.2:0.05:1.95 -q 2>"$T/err" || fail "brt-gen sample: $(cat "$T/err")"
 cp "$T/b.tkb" "$T/b0.tkb"

@@ -126,6 +126,25 @@ urdf::ModelInterfaceSharedPtr parse_urdf(const std::string& path, const std::str
   return model;
 }
 
+// Refuses a non-finite or absurd number of the chain (kUrdfMaxLength, kUrdfMaxJointValue): a
+// joint origin at 1e300 m would make every later result infinite.
+void check_value(const std::string& path, const std::string& what, double v, double bound, const char* unit) {
+  if (!std::isfinite(v))
+    throw file_error(path, what + " is not a finite number, got " + format_double(v));
+  if (std::abs(v) > bound)
+    throw file_error(path, what + " is " + format_double(v) + " " + unit + ", beyond +-" + format_double(bound) + " " +
+                               unit);
+}
+
+void check_pose(const std::string& path, const std::string& what, const urdf::Pose& p) {
+  const char* axes = "xyz";
+  const double xyz[3] = {p.position.x, p.position.y, p.position.z};
+  for (int a = 0; a < 3; ++a)
+    check_value(path, what + " origin " + axes[a], xyz[a], kUrdfMaxLength, "m");
+  for (const double r : {p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w})
+    if (!std::isfinite(r)) throw file_error(path, what + " origin has a rotation that is not finite");
+}
+
 KDL::Frame to_kdl(const urdf::Pose& p) {
   return KDL::Frame(KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
                     KDL::Vector(p.position.x, p.position.y, p.position.z));
@@ -151,12 +170,14 @@ struct PendingSegment {
 };
 
 // The collision elements of a URDF link, in its frame.
-std::vector<LinkCollision> collisions_of(const urdf::LinkConstSharedPtr& link) {
+std::vector<LinkCollision> collisions_of(const std::string& path, const urdf::LinkConstSharedPtr& link) {
   std::vector<LinkCollision> out;
   std::vector<urdf::CollisionSharedPtr> all = link->collision_array;
   if (all.empty() && link->collision) all.push_back(link->collision);
   for (const urdf::CollisionSharedPtr& c : all) {
     if (!c || !c->geometry) continue;
+    const std::string what = "link '" + link->name + "' collision";
+    check_pose(path, what, c->origin);
     LinkCollision lc;
     lc.origin = to_kdl(c->origin);
     switch (c->geometry->type) {
@@ -182,6 +203,7 @@ std::vector<LinkCollision> collisions_of(const urdf::LinkConstSharedPtr& link) {
           lc.mesh = std::static_pointer_cast<urdf::Mesh>(c->geometry)->filename;
         break;
     }
+    for (int a = 0; a < 3; ++a) check_value(path, what + " size", lc.size[a], kUrdfMaxLength, "m");
     out.push_back(lc);
   }
   return out;
@@ -225,11 +247,12 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
   // Each path link's frame relative to its segment's root-with-joint frame (offsets are fixed
   // once the segments' folded tip frames are known, below).
   std::vector<KDL::Frame> rel;
-  m.path_links_.push_back({base_link, -1, KDL::Frame::Identity(), collisions_of(model->getLink(base_link))});
+  m.path_links_.push_back({base_link, -1, KDL::Frame::Identity(), collisions_of(urdf_path, model->getLink(base_link))});
   rel.push_back(KDL::Frame::Identity());
   for (const urdf::JointConstSharedPtr& j : path) {
-    const KDL::Frame origin = to_kdl(j->parent_to_joint_origin_transform);
     const std::string where = "joint '" + j->name + "'";
+    check_pose(urdf_path, where, j->parent_to_joint_origin_transform);
+    const KDL::Frame origin = to_kdl(j->parent_to_joint_origin_transform);
     if (j->type == urdf::Joint::FIXED) {
       // Fold into the previous movable segment's tip frame (or the first one's root).
       if (segments.empty())
@@ -237,7 +260,7 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
       else
         segments.back().f_tip = segments.back().f_tip * origin;
       m.path_links_.push_back({j->child_link_name, static_cast<int>(segments.size()) - 1, KDL::Frame::Identity(),
-                               collisions_of(model->getLink(j->child_link_name))});
+                               collisions_of(urdf_path, model->getLink(j->child_link_name))});
       rel.push_back(segments.empty() ? pending : segments.back().f_tip);
       continue;
     }
@@ -257,6 +280,10 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
     if (!(j->limits->velocity > 0) || !std::isfinite(j->limits->velocity))
       throw file_error(urdf_path, "bad joint limit: " + where + " needs a velocity limit > 0, got " +
                                       format_double(j->limits->velocity) + " rad/s");
+    for (const double v : {j->limits->lower, j->limits->upper})
+      check_value(urdf_path, "bad joint limit: " + where + " position limit", v, kUrdfMaxJointValue, "rad");
+    check_value(urdf_path, "bad joint limit: " + where + " velocity limit", j->limits->velocity, kUrdfMaxJointValue,
+                "rad/s");
     KDL::Vector axis(j->axis.x, j->axis.y, j->axis.z);
     const double norm = axis.Norm();
     if (!(norm > 1e-12) || !std::isfinite(norm))
@@ -266,7 +293,7 @@ RobotModel RobotModel::load(const std::string& urdf_path, const std::string& bas
     const KDL::Frame f = pending * origin;
     segments.push_back({j->child_link_name, KDL::Joint(j->name, f.p, f.M * axis, KDL::Joint::RotAxis), f});
     m.path_links_.push_back({j->child_link_name, static_cast<int>(segments.size()) - 1, KDL::Frame::Identity(),
-                             collisions_of(model->getLink(j->child_link_name))});
+                             collisions_of(urdf_path, model->getLink(j->child_link_name))});
     rel.push_back(f);
     pending = KDL::Frame::Identity();
     q_min.push_back(j->limits->lower);

@@ -55,11 +55,16 @@ struct ChainLink {
   std::vector<LinkCollision> collisions;
 };
 
-//! Bounds of what RobotModel::load reads (each beyond them a file_error, exit 3), checked on the
-//! text before the XML parser runs: the nesting depth of its elements and their count (a deeper
-//! file would overflow the recursive parser's stack; real robot descriptions nest under 10 deep).
+//! Bounds of what RobotModel::load reads (each beyond them a file_error, exit 3): checked on the
+//! text before the XML parser runs, the nesting depth of its elements and their count (a deeper
+//! file would overflow the recursive parser's stack; real robot descriptions nest under 10 deep);
+//! after parsing, on the chain's joints and its links' collision elements, every origin, axis,
+//! shape size and limit finite, and origins and sizes at most kUrdfMaxLength, position and
+//! velocity limits at most kUrdfMaxJointValue in magnitude.
 inline constexpr int kUrdfMaxDepth = 256;
 inline constexpr long kUrdfMaxElements = 1000000;
+inline constexpr double kUrdfMaxLength = 1e3;      //!< [m]
+inline constexpr double kUrdfMaxJointValue = 1e3;  //!< [rad, rad/s]
 
 //! A serial chain from a URDF. Immutable after load; share it between threads freely.
 class RobotModel {
