@@ -143,6 +143,55 @@ expect 3 "flip-solve: .*lower.urdf: bad joint limit: joint 'panda_joint1' positi
 expect 3 "throw-sim: .*vel.urdf: bad joint limit: joint 'panda_joint2' velocity limit is 1e+300 rad/s" \
   throw-sim -i "$T/tr_vel.tkb" --target 0.75,0,0.05 --robot "$T/vel.urdf"
 
+# A TRAJECTORY with a valid checksum but a hostile value is a bad input (3) naming the file and
+# the value, never in_box=1 (NaN release or joint value) or a hang (t_end 1e300).
+"$BIN/make_sample_tkb" "$T/same.tkb" --from "$T/tr1.tkb" || fail "make_sample_tkb --from"
+"$BIN/tk-info" "$T/same.tkb" | grep -q '^checksum crc32c 0x[0-9a-f]* ok$' || fail "a crafted file's checksum"
+"$BIN/throw-sim" -i "$T/same.tkb" --target 0.75,0,0.05 -q -o "$T/s.csv" 2>"$T/err"; st=$?
+[ $st -le 1 ] || fail "throw-sim on an unchanged copy: exit $st ($(cat "$T/err"))"
+n=0
+for change in "t_release,nan:column 't_release' is not a finite number, got nan" \
+              "t_release,1e300:needs 0 <= t_start_pad <= t_release <= t_end" \
+              "t_release,-0.5:needs 0 <= t_start_pad <= t_release <= t_end" \
+              "t_end,nan:column 't_end' is not a finite number" \
+              "t_end,1e300:t_end must be in \[0, 3600\] \[s\], got 1e+300" \
+              "t_end,inf:column 't_end' is not a finite number, got inf" \
+              "t_gripper,nan:column 't_gripper' is not a finite number" \
+              "t_gripper,1e300:t_gripper 1e+300 s is not the release" \
+              "t_start_pad,-1:needs 0 <= t_start_pad" \
+              "q1,nan:column 'q1' is not a finite number" \
+              "dq4,nan:column 'dq4' is not a finite number" \
+              "start2,-inf:column 'start2' is not a finite number" \
+              "q1,0.5:joint 1: its pieces are at .* at the release, not q1" \
+              "dq2,0:joint 2: its pieces are at .* at the release, not q2" \
+              "start3,0.3:joint 3: its pieces do not start at rest at start3" \
+              "slowest_joint,nan:column 'slowest_joint' is not a finite number" \
+              "slowest_joint,99:column 'slowest_joint' must be a joint 1..7, got 99" \
+              "brake_proportional,0.5:column 'brake_proportional' must be 0 or 1" \
+              "throw,-1:column 'throw' must be a row number" \
+              "peak_v,inf:column 'peak_v' is not a finite number" \
+              "target_x,inf:column 'target_x' is not a finite number" \
+              "target_x,1:target_x, target_y, target_z must be all finite or all NaN"; do
+  col=${change%%,*}; rest=${change#*,}; val=${rest%%:*}; why=${rest#*:}
+  n=$((n + 1))
+  "$BIN/make_sample_tkb" "$T/bad$n.tkb" --from "$T/tr1.tkb" --set "throws,0,$col,$val" || fail "make_sample_tkb --set $col"
+  expect 3 "throw-sim: .*bad$n.tkb: array 'throws' row 0: $why\|throw-sim: .*bad$n.tkb: throw 0, $why" \
+    throw-sim -i "$T/bad$n.tkb" --target 0.75,0,0.05 -o s.csv
+done
+for change in "rate=0:metadata 'rate' must be a finite sample rate > 0 \[Hz\], got 0" \
+              "rate=nan:metadata 'rate' is 'nan', need a number" \
+              "release_delay=1e300:metadata 'release_delay' must be in \[0, 3600\] \[s\], got 1e300" \
+              "release_delay=-1:metadata 'release_delay' must be in"; do
+  n=$((n + 1))
+  "$BIN/make_sample_tkb" "$T/bad$n.tkb" --from "$T/tr1.tkb" --meta "${change%%:*}" || fail "make_sample_tkb --meta"
+  expect 3 "throw-sim: .*bad$n.tkb: ${change#*:}" throw-sim -i "$T/bad$n.tkb" --target 0.75,0,0.05 -o s.csv
+done
+n=$((n + 1))
+last=$("$BIN/tk-dump" "$T/tr1.tkb" pieces | awk -F, 'NR > 1 && $2 == 1 { r = NR - 2 } END { print r }')  # joint 1's last piece
+"$BIN/make_sample_tkb" "$T/bad$n.tkb" --from "$T/tr1.tkb" --set "pieces,$last,dt,100" || fail "make_sample_tkb --set dt"
+expect 3 "throw-sim: .*bad$n.tkb: throw 0, joint 1: its pieces span \[0, [0-9.]*\] s, not from 0 to at most t_end" \
+  throw-sim -i "$T/bad$n.tkb" --target 0.75,0,0.05 -o s.csv
+
 # ---- 3. streams ----------------------------------------------------------------------------------
 "$BIN/brt-gen" -o "$T/b.tkb" --land-vr 0.2:0.05:1.95 -q 2>"$T/err" || fail "brt-gen sample: $(cat "$T/err")"
 cp "$T/b.tkb" "$T/b0.tkb"

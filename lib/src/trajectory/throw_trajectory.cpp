@@ -556,6 +556,8 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
       if (approach) approaches = std::move(best_app);
     }
   }
+  if (!(tr.t_end <= kMaxTrajectoryDuration))
+    throw no_solution("the throw would last " + num(tr.t_end) + " s, longer than " + num(kMaxTrajectoryDuration) + " s");
   tr.approach_bound = bound;
   tr.approach_joint_only = joint_only;
   // peaks on the same grids the checks used: the approach up to release, the braking after it

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "throwkit/core/error.hpp"
+#include "throwkit/core/format.hpp"
 #include "throwkit/io/provenance.hpp"
 #include "throwkit/io/sha256.hpp"
 #include "throwkit/trajectory/trajectory_schema.hpp"
@@ -58,6 +59,15 @@ tkb::SchemaWriter make_trajectory_writer(const std::vector<TrajectoryRecord>& re
                                 t.scale_approach, t.scale_brake, static_cast<double>(t.slowest_joint + 1),
                                 t.release_push, t.release_push_time, t.brake_proportional ? 1.0 : 0.0, t.peaks.v, t.peaks.a, t.peaks.j,
                                 t.peaks.w, t.peaks.dw, t.peaks.ddw, r.target.x(), r.target.y(), r.target.z()};
+    // No file holds a number that is not finite (the target aside: NaN when there is none); a
+    // computed one is a bug or an input that slipped through its checks, never a result.
+    for (int j = 0; j < kScalars; ++j)
+      if (!std::isfinite(v[j]) && !(j >= 21 && std::isnan(v[j])))
+        throw internal_error(std::string("trajectory file: throw ") + std::to_string(k) + ": column '" +
+                             kScalarCols[j] + "' is not finite (" + format_double(v[j]) + ")");
+    for (const Eigen::VectorXd* x : {&r.start, &r.q_r, &r.dq_r})
+      if (!x->allFinite())
+        throw internal_error("trajectory file: throw " + std::to_string(k) + ": a joint value is not finite");
     rows.insert(rows.end(), v, v + kScalars);
     for (const Eigen::VectorXd* x : {&r.start, &r.q_r, &r.dq_r}) rows.insert(rows.end(), x->data(), x->data() + n);
     for (int i = 0; i < n; ++i)
@@ -114,6 +124,11 @@ TrajectoryFile read_trajectory_file(const std::string& path) {
                                " columns of a " + std::to_string(n) + "-joint trajectory file");
   const auto& pi = f.require("pieces", tkb::DType::f64, 2);
   if (pi.columns != kPieceCols) throw file_error(path, "array 'pieces' does not have columns throw,joint,t0,dt,q,dq,ddq,jerk");
+  if (!(std::isfinite(m.rate) && m.rate > 0))
+    throw file_error(path, "metadata 'rate' must be a finite sample rate > 0 [Hz], got " + f.meta_required("rate"));
+  if (!(std::isfinite(m.release_delay) && m.release_delay >= 0 && m.release_delay <= kMaxTrajectoryDuration))
+    throw file_error(path, "metadata 'release_delay' must be in [0, " + format_double(kMaxTrajectoryDuration) +
+                               "] [s], got " + f.meta_required("release_delay"));
   const auto T = f.matrix<double>("throws");
   const auto P = f.matrix<double>("pieces");
   out.records.resize(static_cast<std::size_t>(T.rows()));
@@ -121,6 +136,32 @@ TrajectoryFile read_trajectory_file(const std::string& path) {
     TrajectoryRecord& r = out.records[static_cast<std::size_t>(k)];
     ThrowTrajectory& t = r.tr;
     const auto c = [&](int j) { return T(k, j); };
+    const auto bad = [&](const std::string& what) {
+      return file_error(path, "array 'throws' row " + std::to_string(k) + ": " + what);
+    };
+    // Every value a reader uses is finite (the target may be absent: all three NaN).
+    for (Eigen::Index j = 0; j < T.cols(); ++j)
+      if (!std::isfinite(T(k, j)) && !(j >= 21 && j <= 23 && std::isnan(T(k, j))))
+        throw bad("column '" + want[static_cast<std::size_t>(j)] + "' is not a finite number, got " +
+                  format_double(T(k, j)));
+    if (std::isnan(c(21)) != std::isnan(c(22)) || std::isnan(c(21)) != std::isnan(c(23)))
+      throw bad("target_x, target_y, target_z must be all finite or all NaN (no target)");
+    if (!(c(0) >= 0 && c(0) <= 9.0e15 && c(0) == std::floor(c(0))))
+      throw bad("column 'throw' must be a row number >= 0, got " + format_double(c(0)));
+    if (!(c(11) >= 1 && c(11) <= n && c(11) == std::floor(c(11))))
+      throw bad("column 'slowest_joint' must be a joint 1.." + std::to_string(n) + ", got " + format_double(c(11)));
+    if (!(c(14) == 0 || c(14) == 1)) throw bad("column 'brake_proportional' must be 0 or 1, got " + format_double(c(14)));
+    // The times: 0 <= t_start_pad <= t_release <= t_end <= kMaxTrajectoryDuration, the gripper
+    // command release_delay before the release.
+    const double t_pad = c(4), t_rel = c(1), t_end = c(2), t_grip = c(3);
+    if (!(t_end >= 0 && t_end <= kMaxTrajectoryDuration))
+      throw bad("t_end must be in [0, " + format_double(kMaxTrajectoryDuration) + "] [s], got " + format_double(t_end));
+    if (!(0 <= t_pad && t_pad <= t_rel && t_rel <= t_end))
+      throw bad("needs 0 <= t_start_pad <= t_release <= t_end [s], got " + format_double(t_pad) + ", " +
+                format_double(t_rel) + ", " + format_double(t_end));
+    if (!(std::abs(t_rel - t_grip - m.release_delay) <= 1e-9 * std::max(1.0, t_rel)))
+      throw bad("t_gripper " + format_double(t_grip) + " s is not the release " + format_double(t_rel) +
+                " s minus the file's release_delay " + format_double(m.release_delay) + " s");
     r.row = static_cast<long>(c(0));
     t.t_release = c(1);
     t.t_end = c(2);
@@ -158,9 +199,35 @@ TrajectoryFile read_trajectory_file(const std::string& path) {
       throw file_error(path, "array 'pieces' row " + std::to_string(p) + " does not continue its joint's previous piece");
     ps.push_back(pc);
   }
-  for (const auto& r : out.records)
-    for (const auto& ps : r.tr.joints)
+  // Each joint's pieces run from t = 0 to at most t_end and pass through the recorded start and
+  // release state.
+  for (std::size_t k = 0; k < out.records.size(); ++k) {
+    const TrajectoryRecord& r = out.records[k];
+    const ThrowTrajectory& t = r.tr;
+    const auto bad = [&](int i, const std::string& what) {
+      return file_error(path, "throw " + std::to_string(k) + ", joint " + std::to_string(i + 1) + ": " + what);
+    };
+    for (int i = 0; i < n; ++i) {
+      const std::vector<Piece>& ps = t.joints[static_cast<std::size_t>(i)];
       if (ps.empty()) throw file_error(path, "a throw has a joint without pieces");
+      const double end = ps.back().t0 + ps.back().dt;
+      if (ps.front().t0 != 0 || !(end <= t.t_end + 1e-9 * std::max(1.0, t.t_end)))
+        throw bad(i, "its pieces span [" + format_double(ps.front().t0) + ", " + format_double(end) +
+                         "] s, not from 0 to at most t_end " + format_double(t.t_end) + " s");
+    }
+    const ArmState s0 = t.at(0), sr = t.at(t.t_release);
+    for (int i = 0; i < n; ++i) {
+      const double tol = 1e-6;
+      if (!(std::abs(s0.q[i] - r.start[i]) <= tol * std::max(1.0, std::abs(r.start[i])) && std::abs(s0.dq[i]) <= tol))
+        throw bad(i, "its pieces do not start at rest at start" + std::to_string(i + 1) + " = " +
+                         format_double(r.start[i]) + " rad");
+      if (!(std::abs(sr.q[i] - r.q_r[i]) <= tol * std::max(1.0, std::abs(r.q_r[i])) &&
+            std::abs(sr.dq[i] - r.dq_r[i]) <= tol * std::max(1.0, std::abs(r.dq_r[i]))))
+        throw bad(i, "its pieces are at " + format_double(sr.q[i]) + " rad, " + format_double(sr.dq[i]) +
+                         " rad/s at the release, not q" + std::to_string(i + 1) + ", dq" + std::to_string(i + 1) +
+                         " = " + format_double(r.q_r[i]) + ", " + format_double(r.dq_r[i]));
+    }
+  }
   return out;
 }
 

@@ -28,6 +28,9 @@ struct ArmLimits {
   static ArmLimits from(const RobotModel& robot, const LimitsProfile& profile);
 };
 
+//! The longest trajectory (t_end) the planner plans and a TRAJECTORY file may hold [s].
+inline constexpr double kMaxTrajectoryDuration = 3600;
+
 //! Planner settings.
 struct PlanOptions {
   bool cartesian = true;        //!< enforce the tip's Cartesian limits (else only report peaks)
@@ -87,8 +90,8 @@ class Planner {
   Planner(const RevoluteChain& chain, ArmLimits limits, PlanOptions options);
   //! Plans from `start` (at rest) to (q_r, dq_r). Errors: a start or release outside the limits
   //! -> usage_error naming the joint and the quantity; no way to stop within the position limits,
-  //! an approach that cannot stay in them, or Cartesian limits that cannot be met -> Error
-  //! no_solution naming the joint or quantity.
+  //! an approach that cannot stay in them, Cartesian limits that cannot be met, or a throw
+  //! longer than kMaxTrajectoryDuration -> Error no_solution naming the joint or quantity.
   //! brake_scale in (0, 1]: the braking scale to prove first (a replan whose braking cannot
   //! differ, e.g. with only the hand turned, keeps the first plan's); the search runs only when
   //! the braking at that scale fails.

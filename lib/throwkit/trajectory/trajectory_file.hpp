@@ -53,7 +53,13 @@ struct TrajectoryFile {
   TrajectoryMeta meta;
   std::vector<TrajectoryRecord> records;
 };
-//! Opens and checks PATH (kind, columns, piece order and continuity); errors: file_error (exit 3).
+//! Opens and checks PATH (kind, columns, piece order and continuity) and every value a reader
+//! uses (the bounds of a file the planner writes): rate > 0 and release_delay in [0, kMaxTrajectoryDuration]; every number of `throws`
+//! finite (the target may be all NaN: none), `throw`, `slowest_joint` and `brake_proportional`
+//! integers in range, 0 <= t_start_pad <= t_release <= t_end <= kMaxTrajectoryDuration, t_gripper
+//! = t_release - release_delay; each joint's pieces from t = 0 to at most t_end, at rest at its
+//! start value and at the release state (q, dq) at t_release (1e-6 relative); errors: file_error
+//! (exit 3).
 TrajectoryFile read_trajectory_file(const std::string& path);
 
 }  // namespace throwkit::trajectory
