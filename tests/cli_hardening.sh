@@ -97,6 +97,101 @@ expect 2 'flip-solve: the result is not finite: ' flip-solve --q $Q --land-z -1e
 expect 2 'bottle-sim: --state: the ' bottle-sim --state 0,0,1e308,1e308,0,0 --t-end 1
 expect 2 'bottle-sim: --state: the ' bottle-sim --state 0,0,1e308,1e308,0,0 --t-end 1 --trajectory t.csv
 
+# ---- URDF bounds (issue 28): refused before the XML parser, in every tool that reads a URDF ------
+# 60,000 nested elements (about 420 KB) overflowed TinyXML's recursion (SIGSEGV); a million and
+# one elements are over the count bound; a 250-deep element in a real URDF is still read.
+/usr/bin/python3 - "$T" "$THROWKIT_SHARE/robots/panda.urdf" <<'PY'
+import sys
+t, panda = sys.argv[1], open(sys.argv[2]).read()
+open(t + "/deep.urdf", "w").write("<robot name='deep'>" + "<a>" * 60000 + "</a>" * 60000 + "</robot>\n")
+open(t + "/many.urdf", "w").write("<robot name='many'>" + "<a/>" * 1000001 + "</robot>\n")
+nest = "<x attr='a > b/'>" * 250 + "<!-- <y> --><![CDATA[<z>]]>" + "</x>" * 250
+open(t + "/nest250.urdf", "w").write(panda.replace("</robot>", nest + "</robot>", 1))
+PY
+TD=(--q 0,0.2,0,-1.8,0,2.0,0.8 --dq 0,1.2,0,1.0,0,0.5,0)
+for u in deep many; do
+  [ $u = deep ] && why="deep.urdf: XML elements nested more than 256 deep" || why="many.urdf: more than 1000000 XML elements"
+  expect 3 "hedgehog-build: .*$why" hedgehog-build -o h.tkb --robot "$T/$u.urdf"
+  expect 3 "flip-solve: .*$why" flip-solve --q $Q --robot "$T/$u.urdf"
+  expect 3 "throw-traj: .*$why" throw-traj "${TD[@]}" -o x.tkb --robot "$T/$u.urdf"
+  # throw-sim compares the file's SHA-256 with the TRAJECTORY's first: one made for it
+  "$BIN/make_sample_tkb" "$T/tr_$u.tkb" --from "$T/tr1.tkb" --meta "robot_sha256=$(sha256sum <"$T/$u.urdf" | cut -d' ' -f1)"
+  expect 3 "throw-sim: .*$why" throw-sim -i "$T/tr_$u.tkb" --target 0.75,0,0.05 --robot "$T/$u.urdf"
+done
+expect 0 '' throw-traj "${TD[@]}" -q -o x.tkb --robot "$T/nest250.urdf"
+
+# ---- no exit 0 or 1 with a non-finite number (issue 28) -------------------------------------------
+# A URDF whose chain has a non-finite or absurd (beyond 1e3 m, rad, rad/s) origin or limit is a
+# bad input (3), never `inf` peaks with exit 0.
+P=$THROWKIT_SHARE/robots/panda.urdf
+bad_urdf() {  # NAME SED-EXPRESSION: panda.urdf with one change
+  sed "$2" "$P" >"$T/$1.urdf"; cmp -s "$P" "$T/$1.urdf" && fail "bad_urdf $1: sed changed nothing"
+}
+bad_urdf far 's|<origin xyz="0 0 0.333" rpy="0 0 0"/>|<origin xyz="0 0 1e300" rpy="0 0 0"/>|'
+bad_urdf nanxyz 's|<origin xyz="0 -0.316 0"|<origin xyz="0 nan 0"|'
+bad_urdf nanrpy 's|<origin xyz="0 -0.316 0" rpy="1.5707963267948966 0 0"|<origin xyz="0 -0.316 0" rpy="nan 0 0"|'
+bad_urdf km 's|<origin xyz="0.0825 0 0"|<origin xyz="1001 0 0"|'
+bad_urdf lower 's|lower="-2.8973" upper="2.8973" velocity="2.175"|lower="-1e300" upper="2.8973" velocity="2.175"|'
+bad_urdf vel 's|lower="-1.7628" upper="1.7628" velocity="2.175"|lower="-1.7628" upper="1.7628" velocity="1e300"|'
+expect 3 "throw-traj: .*far.urdf: joint 'panda_joint1' origin z is 1e+300 m, beyond +-1000 m" throw-traj "${TD[@]}" -o x.tkb --robot "$T/far.urdf"
+# (urdfdom itself refuses the text nan or inf)
+expect 3 "throw-traj: .*nanxyz.urdf: " throw-traj "${TD[@]}" -o x.tkb --robot "$T/nanxyz.urdf"
+expect 3 "throw-traj: .*nanrpy.urdf: " throw-traj "${TD[@]}" -o x.tkb --robot "$T/nanrpy.urdf"
+expect 3 "hedgehog-build: .*km.urdf: joint 'panda_joint4' origin x is 1001 m, beyond +-1000 m" hedgehog-build -o h.tkb --robot "$T/km.urdf"
+expect 3 "flip-solve: .*lower.urdf: bad joint limit: joint 'panda_joint1' position limit is -1e+300 rad" flip-solve --q $Q --robot "$T/lower.urdf"
+"$BIN/make_sample_tkb" "$T/tr_vel.tkb" --from "$T/tr1.tkb" --meta "robot_sha256=$(sha256sum <"$T/vel.urdf" | cut -d' ' -f1)"
+expect 3 "throw-sim: .*vel.urdf: bad joint limit: joint 'panda_joint2' velocity limit is 1e+300 rad/s" \
+  throw-sim -i "$T/tr_vel.tkb" --target 0.75,0,0.05 --robot "$T/vel.urdf"
+
+# A TRAJECTORY with a valid checksum but a hostile value is a bad input (3) naming the file and
+# the value, never in_box=1 (NaN release or joint value) or a hang (t_end 1e300).
+"$BIN/make_sample_tkb" "$T/same.tkb" --from "$T/tr1.tkb" || fail "make_sample_tkb --from"
+"$BIN/tk-info" "$T/same.tkb" | grep -q '^checksum crc32c 0x[0-9a-f]* ok$' || fail "a crafted file's checksum"
+"$BIN/throw-sim" -i "$T/same.tkb" --target 0.75,0,0.05 -q -o "$T/s.csv" 2>"$T/err"; st=$?
+[ $st -le 1 ] || fail "throw-sim on an unchanged copy: exit $st ($(cat "$T/err"))"
+n=0
+for change in "t_release,nan:column 't_release' is not a finite number, got nan" \
+              "t_release,1e300:needs 0 <= t_start_pad <= t_release <= t_end" \
+              "t_release,-0.5:needs 0 <= t_start_pad <= t_release <= t_end" \
+              "t_end,nan:column 't_end' is not a finite number" \
+              "t_end,1e300:t_end must be in \[0, 3600\] \[s\], got 1e+300" \
+              "t_end,inf:column 't_end' is not a finite number, got inf" \
+              "t_gripper,nan:column 't_gripper' is not a finite number" \
+              "t_gripper,1e300:t_gripper 1e+300 s is not the release" \
+              "t_start_pad,-1:needs 0 <= t_start_pad" \
+              "q1,nan:column 'q1' is not a finite number" \
+              "dq4,nan:column 'dq4' is not a finite number" \
+              "start2,-inf:column 'start2' is not a finite number" \
+              "q1,0.5:joint 1: its pieces are at .* at the release, not q1" \
+              "dq2,0:joint 2: its pieces are at .* at the release, not q2" \
+              "start3,0.3:joint 3: its pieces do not start at rest at start3" \
+              "slowest_joint,nan:column 'slowest_joint' is not a finite number" \
+              "slowest_joint,99:column 'slowest_joint' must be a joint 1..7, got 99" \
+              "brake_proportional,0.5:column 'brake_proportional' must be 0 or 1" \
+              "throw,-1:column 'throw' must be a row number" \
+              "peak_v,inf:column 'peak_v' is not a finite number" \
+              "target_x,inf:column 'target_x' is not a finite number" \
+              "target_x,1:target_x, target_y, target_z must be all finite or all NaN"; do
+  col=${change%%,*}; rest=${change#*,}; val=${rest%%:*}; why=${rest#*:}
+  n=$((n + 1))
+  "$BIN/make_sample_tkb" "$T/bad$n.tkb" --from "$T/tr1.tkb" --set "throws,0,$col,$val" || fail "make_sample_tkb --set $col"
+  expect 3 "throw-sim: .*bad$n.tkb: array 'throws' row 0: $why\|throw-sim: .*bad$n.tkb: throw 0, $why" \
+    throw-sim -i "$T/bad$n.tkb" --target 0.75,0,0.05 -o s.csv
+done
+for change in "rate=0:metadata 'rate' must be a finite sample rate > 0 \[Hz\], got 0" \
+              "rate=nan:metadata 'rate' is 'nan', need a number" \
+              "release_delay=1e300:metadata 'release_delay' must be in \[0, 3600\] \[s\], got 1e300" \
+              "release_delay=-1:metadata 'release_delay' must be in"; do
+  n=$((n + 1))
+  "$BIN/make_sample_tkb" "$T/bad$n.tkb" --from "$T/tr1.tkb" --meta "${change%%:*}" || fail "make_sample_tkb --meta"
+  expect 3 "throw-sim: .*bad$n.tkb: ${change#*:}" throw-sim -i "$T/bad$n.tkb" --target 0.75,0,0.05 -o s.csv
+done
+n=$((n + 1))
+last=$("$BIN/tk-dump" "$T/tr1.tkb" pieces | awk -F, 'NR > 1 && $2 == 1 { r = NR - 2 } END { print r }')  # joint 1's last piece
+"$BIN/make_sample_tkb" "$T/bad$n.tkb" --from "$T/tr1.tkb" --set "pieces,$last,dt,100" || fail "make_sample_tkb --set dt"
+expect 3 "throw-sim: .*bad$n.tkb: throw 0, joint 1: its pieces span \[0, [0-9.]*\] s, not from 0 to at most t_end" \
+  throw-sim -i "$T/bad$n.tkb" --target 0.75,0,0.05 -o s.csv
+
 # ---- 3. streams ----------------------------------------------------------------------------------
 "$BIN/brt-gen" -o "$T/b.tkb" --land-vr 0.2:0.05:1.95 -q 2>"$T/err" || fail "brt-gen sample: $(cat "$T/err")"
 cp "$T/b.tkb" "$T/b0.tkb"

@@ -636,6 +636,8 @@ ThrowTrajectory Planner::plan(const Eigen::VectorXd& start, const Eigen::VectorX
     if (std::abs(r.q - q_r[i]) > 1e-9 || std::abs(r.dq - dq_r[i]) > 1e-9 || std::abs(r.ddq - ddq_r[i]) > 1e-7)
       throw internal_error("trajectory planner: joint " + std::to_string(i + 1) + " misses the release state");
   }
+  if (!(tr.t_end <= kMaxTrajectoryDuration))
+    throw no_solution("the throw would last " + num(tr.t_end) + " s, longer than " + num(kMaxTrajectoryDuration) + " s");
   tr.approach_bound = bound;
   tr.approach_joint_only = joint_only;
   // peaks on the same grids the checks used: the approach up to release, the braking after it
