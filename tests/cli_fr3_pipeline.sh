@@ -61,12 +61,26 @@ awk -F, 'NR > 1 && $4 == "ok" {
   END { exit bad > 0 }' "$tmp/throws.csv" || fail "FR3 throws outside its limits or not verified"
 "$bin/throw-traj" --robot fr3 -i "$tmp/throws.tkb" -q -o "$tmp/traj.tkb" 2>"$tmp/traj.err"
 rc=$?
+traj_rc=$rc
 [ $rc -eq 0 ] || [ $rc -eq 1 ] || fail "FR3 throw-traj exit $rc: $(head -c 300 "$tmp/traj.err")"
 if [ $rc -eq 0 ]; then  # throw-sim takes the FR3 from the trajectory file
   "$bin/throw-sim" -i "$tmp/traj.tkb" --throw 0 -q -o "$tmp/sim.csv" 2>"$tmp/sim.err"
   rc=$?
   [ $rc -eq 0 ] || [ $rc -eq 1 ] || fail "FR3 throw-sim without --robot: exit $rc, $(cat "$tmp/sim.err")"
 fi
+# without --robot throw-traj takes the FR3 from the THROWSET: the same trajectories; the Panda refused
+"$bin/throw-traj" -i "$tmp/throws.tkb" -q -o "$tmp/traj_auto.tkb" 2>"$tmp/traj_auto.err"
+rc=$?
+[ $rc -eq $traj_rc ] && cmp -s "$tmp/traj.err" "$tmp/traj_auto.err" ||
+  fail "FR3 throw-traj without --robot: exit $rc, $(head -c 300 "$tmp/traj_auto.err"); with it: exit $traj_rc"
+if [ $traj_rc -eq 0 ]; then
+  "$bin/tk-dump" "$tmp/traj.tkb" pieces >"$tmp/p1.csv"
+  "$bin/tk-dump" "$tmp/traj_auto.tkb" pieces >"$tmp/p2.csv"
+  cmp -s "$tmp/p1.csv" "$tmp/p2.csv" || fail "FR3 throw-traj: the robot from the THROWSET gives other trajectories"
+fi
+"$bin/throw-traj" --robot panda -i "$tmp/throws.tkb" -q -o "$tmp/traj_p.tkb" 2>"$tmp/err"
+rc=$?
+[ $rc -eq 3 ] && grep -q 'SHA-256' "$tmp/err" || fail "throw-traj, the Panda with an FR3 THROWSET: exit $rc, $(cat "$tmp/err")"
 # without --robot the query takes the robot the hedgehog was built for: the same rows as with it
 "$bin/hedgehog-query" --hedgehog "$tmp/fr3.tkb" --brt "$tmp/brt.tkb" --targets "$tmp/targets.txt" -q \
   -o "$tmp/throws_auto.csv" || fail "FR3 hedgehog-query without --robot found no throw"

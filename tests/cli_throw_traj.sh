@@ -121,11 +121,15 @@ run 2 -i "$T/ts.tkb" --row 9; one_line_error "--row 9" "row 9 is past the last r
 # Another robot's (or chain's) release states are refused, naming both.
 "$BIN/make_throwset" "$T/other.tkb" robot=other.urdf robot_sha256=$(printf '0%.0s' $(seq 64)) <"$T/rows.txt" ||
   fail "make_throwset other"
+# Without --robot the file's robot is taken: here one that is nowhere.
 run 3 -i "$T/other.tkb"
-grep -q "^throw-traj: $T/other.tkb: made for another robot: its URDF 'other.urdf' has SHA-256 000000000000..., the robot given has " "$T/err" ||
+grep -q "made for the robot 'other.urdf' (SHA-256 000000000000...), which is neither there nor shipped: give it with --robot" "$T/err" ||
+  fail "a THROWSET of a robot that is nowhere: $(cat "$T/err")"
+run 3 -i "$T/other.tkb" --robot panda
+grep -q "differs from the 0000000000000000... of the robot $T/other.tkb was made for ('other.urdf')" "$T/err" ||
   fail "another robot's THROWSET: $(cat "$T/err")"
 "$BIN/make_throwset" "$T/chain.tkb" base=panda_link0 tip=panda_link8 <"$T/rows.txt" || fail "make_throwset chain"
-run 3 -i "$T/chain.tkb"
+run 3 -i "$T/chain.tkb" --tip panda_grasptarget
 grep -q "made for the chain panda_link0 -> panda_link8, the robot given has panda_link0 -> panda_grasptarget" "$T/err" ||
   fail "another chain's THROWSET: $(cat "$T/err")"
 run 1 -i "$T/ts.tkb" --row 3 -o "$T/none.tkb"

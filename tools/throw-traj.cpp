@@ -16,6 +16,7 @@
 #include "throwkit/core/progress.hpp"
 #include "throwkit/core/value_error.hpp"
 #include "throwkit/io/atomic_file.hpp"
+#include "throwkit/io/tkb.hpp"
 #include "throwkit/core/format.hpp"
 #include "throwkit/io/sha256.hpp"
 #include "throwkit/plan/throw_plan.hpp"
@@ -62,6 +63,8 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts, const cli::SceneO
       out);
   cli::RobotOptions::help(out);
   std::fprintf(out,
+      "                           [-i: the robot, profile and chain the file was made for;\n"
+      "                           --q: the shipped Panda]\n"
       "      --samples FILE       samples throw,t,q1..,dq1..,ddq1..,gripper,phase at --rate [none]\n"
       "      --csv FILE           alias of --samples FILE\n"
       "      --format F           the samples as %s (JSON Lines: the CSV's names as keys) [csv]\n"
@@ -168,7 +171,9 @@ int body(int argc, char** argv) {
   if (!output.empty()) throwkit::require_writable_folder(output);
   if (!csv.empty()) throwkit::require_writable_folder(csv);
 
-  const throwkit::RobotSetup setup = robot_opts.load();
+  // the robot a THROWSET or FLIPSET was made for, unless --robot/--limits name others (checked)
+  const throwkit::RobotSetup setup =
+      input.empty() ? robot_opts.load() : robot_opts.load_for(throwkit::tkb::File::open(input).metadata(), input);
   const throwkit::RobotModel& robot = setup.robot;
   cli::check_outputs({{"-o", output}, {"--samples", csv}},
                      {{"-i", input}, {"--robot", robot.urdf_path()}, {"--limits", setup.limits_path}});

@@ -54,7 +54,7 @@ const char* select_name(Select s);
 
 //! Options of the planner.
 struct ThrowPlanOptions {
-  int max_candidates = 16;   //!< trajectory attempts per target (in the query's order)
+  int max_candidates = 32;  //!< trajectory attempts per target, in the query's order (it gives 4x as many)
   Select select = Select::first;
   int keep = 4;              //!< Select::duration: the shortest approach among the first `keep` passing
   double ball_radius = scene::kDefaultBallRadius;  //!< [m]
