@@ -43,7 +43,8 @@ shard_bounds "$L"
 tmp="$out.tmp.$$"
 part="$out.part.$$"
 trap 'rm -f "$tmp" "$part"' EXIT
-awk -v a="$a" -v b="$b" 'NR > a && NR <= b' "$targets" >"$part"
+# the other shards' lines blank (skipped), so a bad line's reason names its line of TARGETS
+awk -v a="$a" -v b="$b" '{ print (NR > a && NR <= b) ? $0 : "" }' "$targets" >"$part"
 empty=false
 grep -qvE '^[[:space:]]*(#|$)' "$part" || empty=true
 # No targets here (hedgehog-query refuses an empty batch): plan one throwaway target for the

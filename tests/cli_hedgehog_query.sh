@@ -91,7 +91,17 @@ grep -q ',raw,' "$tmp/raw.csv" || fail "--raw status"
 [ $? -le 1 ] || fail "--method direct"
 "$hq" --hedgehog "$tmp/hm.tkb" --brt "$tmp/brt.tkb" --method mobile --target 3,1,0 -q -o "$tmp/mob.csv" ||
   fail "--method mobile"
-head -1 "$tmp/mob.csv" | grep -q ',base_x,base_y$' || fail "mobile columns"
+head -1 "$tmp/mob.csv" | grep -q ',base_x,base_y,reason$' || fail "mobile columns"
+# A bad line: an invalid row with empty target fields and the line in a comma-free reason; an
+# unreachable box says why; a throw's row has no reason.
+printf '1 0.3 0\nfoo, bar\n10 0 0\n' | "$hq" "${base[@]}" -q -o "$tmp/inv.csv"
+[ "$(head -1 "$tmp/inv.csv" | awk -F, '{ print $NF }')" = reason ] || fail "no reason column: $(head -1 "$tmp/inv.csv")"
+[ "$(awk -F, 'NR > 1 { print NF }' "$tmp/inv.csv" | sort -u)" = "$(head -1 "$tmp/inv.csv" | awk -F, '{ print NF }')" ] ||
+  fail "rows of other widths than the header (a comma in a reason?)"
+awk -F, '$4 == "invalid" { found = 1; if ($1 != "" || $2 != "" || $3 != "" || $NF !~ /^line 2: /) bad = 1 }
+  END { exit !(found && !bad) }' "$tmp/inv.csv" || fail "invalid row: $(grep invalid "$tmp/inv.csv")"
+awk -F, '$4 == "unreachable" { found = 1; if ($NF == "") bad = 1 } $4 == "ok" && $NF != "" { bad = 1 }
+  END { exit !(found && !bad) }' "$tmp/inv.csv" || fail "reasons of the unreachable and ok rows: $(cat "$tmp/inv.csv")"
 "$hq" --help | grep -q -- '--max-candidates' || fail "--help"
 
 [ $fails -eq 0 ] && echo "cli_hedgehog_query: all checks passed"

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -100,7 +101,8 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
       "\n"
       "Output columns: target_x,target_y,target_z,status,n_candidates,q1..q7,dq1..dq7,\n"
       "release_x,release_y,release_z,vel_x,vel_y,vel_z,flight_time,land_err,margin,\n"
-      "peak_dq_ratio (+ base_x,base_y for --method mobile); status ok, unreachable, invalid, raw.\n"
+      "peak_dq_ratio (+ base_x,base_y for --method mobile),reason; status ok, unreachable,\n"
+      "invalid, raw; reason (no comma) says why a target is not ok, with the line of a bad one.\n"
       "\n"
       "Exit status: 0 at least one target got a throw; 1 none did (rows are written either\n"
       "way); 2 bad command line; 3 bad or mismatched input file; 4 write failure.\n"
@@ -247,6 +249,7 @@ int body(int argc, char** argv) {
       r.status = r.n_candidates > 0 ? q::Status::ok : q::Status::unreachable;
     } else if (!in.error.empty()) {
       r.status = q::Status::invalid;
+      r.target.setConstant(std::numeric_limits<double>::quiet_NaN());  // no target: empty fields
       r.reason = "line " + std::to_string(in.line) + ": " + in.error;
     } else {
       r = query.plan(in.target);

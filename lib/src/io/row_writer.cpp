@@ -41,6 +41,14 @@ Cell Cell::of_integer(long long v) {
   return c;
 }
 
+std::string comma_free(std::string s) {
+  for (char& ch : s)
+    if (ch == ',' || ch == '"' || ch == '\n' || ch == '\r') ch = ch == ',' ? ';' : ' ';
+  return s;
+}
+
+Cell Cell::of_reason(std::string v) { return of_text(comma_free(std::move(v))); }
+
 Cell Cell::of_text(std::string v) {
   Cell c;
   c.kind = Kind::text;

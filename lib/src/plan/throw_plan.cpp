@@ -8,6 +8,7 @@
 #include "throwkit/core/error.hpp"
 #include "throwkit/core/format.hpp"
 #include "throwkit/core/value_error.hpp"
+#include "throwkit/io/row_writer.hpp"
 #include "throwkit/robot/tip_motion.hpp"
 #include "throwkit/trajectory/hand_roll.hpp"
 
@@ -44,11 +45,7 @@ std::string scene_violation(const trajectory::ThrowTrajectory& tr, const scene::
          (arm.unproved ? " (not proved clear)" : "");
 }
 
-std::string cell_text(std::string s) {
-  for (char& ch : s)
-    if (ch == ',' || ch == '"' || ch == '\n') ch = ch == ',' ? ';' : ' ';
-  return s;
-}
+std::string cell_text(std::string s) { return comma_free(std::move(s)); }
 
 const char* plan_status_name(PlanStatus s) {
   switch (s) {

@@ -33,6 +33,7 @@ std::vector<std::string> row_columns(int dof, bool mobile) {
                         "margin", "peak_dq_ratio"})
     c.push_back(s);
   if (mobile) c.insert(c.end(), {"base_x", "base_y"});
+  c.push_back("reason");  // why not ok (comma-free), empty for a throw
   return c;
 }
 
@@ -41,19 +42,21 @@ std::vector<Cell> row_cells(const TargetResult& r, const QueryThrow* t, int dof,
   for (int k = 0; k < 3; ++k) f.push_back(std::isfinite(r.target(k)) ? Cell(r.target(k)) : Cell());
   f.push_back(Cell::of_text(status_name(r.status)));
   f.push_back(r.status == Status::invalid ? Cell() : Cell::of_integer(r.n_candidates));
-  const size_t rest = row_columns(dof, mobile).size() - f.size();
+  const size_t rest = row_columns(dof, mobile).size() - f.size() - 1;
   if (!t) {
     f.resize(f.size() + rest);
+    f.push_back(r.reason.empty() ? Cell() : Cell::of_reason(r.reason));
     return f;
   }
   for (double v : throw_numbers(*t, mobile)) f.emplace_back(v);
+  f.emplace_back();
   return f;
 }
 
 std::vector<std::string> throwset_columns(int dof, bool mobile, bool without_ddq) {
   std::vector<std::string> c = {"target_index"};
   for (const auto& s : row_columns(dof, mobile))
-    if (s != "status") c.push_back(s);
+    if (s != "status" && s != "reason") c.push_back(s);
   c.insert(c.end(), {"landing_speed", "max_speed", "slot", "brt_row"});
   if (!without_ddq)
     for (int i = 1; i <= dof; ++i) c.push_back("ddq" + std::to_string(i));

@@ -26,7 +26,13 @@ struct Cell {
   Cell(double v) : kind(Kind::number), number(v) {}                 // NOLINT: implicit by design
   static Cell of_integer(long long v);
   static Cell of_text(std::string v);
+  //! A free text (a reason) made safe to split rows on commas: commas become ';', quotes and line
+  //! breaks spaces.
+  static Cell of_reason(std::string v);
 };
+
+//! The text of Cell::of_reason.
+std::string comma_free(std::string s);
 
 //! Writes rows through a TextOut; the CSV header is written by the constructor.
 class RowWriter {
