@@ -1,6 +1,7 @@
 #include "throwkit/query/throw_query.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 
 #include "throwkit/core/error.hpp"
@@ -89,6 +90,7 @@ struct ThrowQuery::Impl {
   std::vector<SlotQuery> qs_;
   std::vector<SlotMatch> matches_;  // per-target scratch of plan()
   std::vector<Candidate> heap_;     // per-target scratch of plan(): see push()
+  std::vector<double> best_raw_;    // per-target scratch of plan(): the budget best raw margins (a min-heap)
   std::vector<QueryThrow> solved_;  // per-target scratch of plan()
   std::unique_ptr<double[]> cos_sin_;  // per configuration row; see config_cos_sin()
   std::vector<unsigned char> cos_sin_ready_;
@@ -435,10 +437,33 @@ struct ThrowQuery::Impl {
       push(heap, match(opt.matcher, index, z_B, qs));
     }
     res.n_candidates = static_cast<int64_t>(heap.size());
+    const int64_t budget = opt.max_candidates > 0 ? opt.max_candidates : (opt.all ? INT64_MAX : kDefaultCandidates);
+    // With all and a budget only the budget best candidates by raw margin are ever popped: once
+    // that many are waiting and the next cell's bound is below the budget-th best of them, no
+    // later cell (bounds fall along `order`) can hold one of them, so matching stops there with
+    // the same candidates.
+    std::vector<double>& best_raw = best_raw_;
+    best_raw.clear();
+    const bool stop_early = opt.all && budget < INT64_MAX && opt.matcher == Matcher::indexed;
+    const auto keep_best_raw = [&](double raw) {
+      if (static_cast<int64_t>(best_raw.size()) < budget) {
+        best_raw.push_back(raw);
+        std::push_heap(best_raw.begin(), best_raw.end(), std::greater<double>());
+      } else if (raw > best_raw.front()) {
+        std::pop_heap(best_raw.begin(), best_raw.end(), std::greater<double>());
+        best_raw.back() = raw;
+        std::push_heap(best_raw.begin(), best_raw.end(), std::greater<double>());
+      }
+    };
+    if (stop_early)
+      for (const Candidate& c : heap) keep_best_raw(c.raw);
     // Best-first by cell bound: cells are matched in the order of the best raw margin they could
     // hold until kWaiting candidates wait (every cell with all), then only when none is left.
     auto next_candidate = [&](Candidate& out) {
       while (next < order.size() && (opt.all || heap.size() < kWaiting)) {
+        if (stop_early && static_cast<int64_t>(best_raw.size()) >= budget &&
+            order[next].first + 1e-9 * (1 + std::abs(order[next].first)) < best_raw.front())
+          break;
         if (!opt.all) {
           size_t best = next;
           for (size_t k = next + 1; k < order.size(); ++k)
@@ -450,6 +475,8 @@ struct ThrowQuery::Impl {
         match_best(index, z_B, qs, matches_);
         res.n_candidates += static_cast<int64_t>(matches_.size());
         push(heap, matches_);
+        if (stop_early)
+          for (const SlotMatch& m : matches_) keep_best_raw(h.vmax[m.slot] - m.v);
       }
       if (heap.empty()) return false;
       std::pop_heap(heap.begin(), heap.end(), WorseFirst());
@@ -458,7 +485,6 @@ struct ThrowQuery::Impl {
       return true;
     };
 
-    const int64_t budget = opt.max_candidates > 0 ? opt.max_candidates : (opt.all ? INT64_MAX : kDefaultCandidates);
     std::vector<QueryThrow>& solved = solved_;
     solved.clear();
     Candidate c;

@@ -9,11 +9,6 @@
 
 namespace throwkit::trajectory {
 
-JointState eval_piece(const Piece& p, double s) {
-  return {p.q + s * (p.dq + s * (p.ddq / 2 + s * p.jerk / 6)), p.dq + s * (p.ddq + s * p.jerk / 2),
-          p.ddq + s * p.jerk};
-}
-
 namespace {
 
 inline double ramp_time_inline(double dv, double a_max, double j_max) {
@@ -61,9 +56,11 @@ double append_ramp(std::vector<Piece>& out, double t, double q, double v1, doubl
 
 namespace {
 
-// The pieces of append_ramp_acc into out[0..2]; returns how many (zero-length phases left out).
-int acc_ramp_pieces(double t, double q, double v1, double a1, double v2, double a2, double A, double J,
-                    Piece out[3]) {
+// The shape of append_ramp_acc: peak acceleration, phase durations and jerks.
+struct AccRamp {
+  double ap, t1, t2, t3, j1, j3;
+};
+AccRamp acc_ramp(double v1, double a1, double v2, double a2, double A, double J) {
   const double dv = v2 - v1;
   // The velocity change is non-decreasing in the peak acceleration ap (one of a1, a2 is zero):
   // (2 ap^2 - a1^2 - a2^2) / (2J) above both ends, (a1^2 + a2^2 - 2 ap^2) / (2J) below both, and
@@ -77,26 +74,31 @@ int acc_ramp_pieces(double t, double q, double v1, double a1, double v2, double 
     const double dv_ramps = (ap > 0 ? 1 : -1) * (2 * A * A - a1 * a1 - a2 * a2) / (2 * J);
     t2 = std::max(0.0, (dv - dv_ramps) / ap);
   }
-  const double t1 = std::abs(ap - a1) / J, t3 = std::abs(ap - a2) / J;
-  const double j1 = ap >= a1 ? J : -J, j3 = a2 >= ap ? J : -J;
+  return {ap, std::abs(ap - a1) / J, t2, std::abs(ap - a2) / J, ap >= a1 ? J : -J, a2 >= ap ? J : -J};
+}
+
+// The pieces of append_ramp_acc into out[0..2]; returns how many (zero-length phases left out).
+// The last one starts from the state that lands exactly on (v2, a2).
+int acc_ramp_pieces(double t, double q, double v1, double a1, double v2, double a2, double A, double J,
+                    Piece out[3]) {
+  const AccRamp r = acc_ramp(v1, a1, v2, a2, A, J);
   int n = 0;
-  Piece p{t, t1, q, v1, a1, j1};
+  Piece p{t, r.t1, q, v1, a1, r.j1};
   JointState s{q, v1, a1};
-  if (t1 > 0) {
+  if (r.t1 > 0) {
     out[n++] = p;
-    s = eval_piece(p, t1);
-    t += t1;
+    s = eval_piece(p, r.t1);
+    t += r.t1;
   }
-  if (t2 > 0) {
-    p = {t, t2, s.q, s.dq, ap, 0};
+  if (r.t2 > 0) {
+    p = {t, r.t2, s.q, s.dq, r.ap, 0};
     out[n++] = p;
-    s = eval_piece(p, t2);
-    t += t2;
+    s = eval_piece(p, r.t2);
+    t += r.t2;
   }
-  if (t3 > 0) {
-    // started from the state that lands exactly on (v2, a2)
-    const double a_start = a2 - j3 * t3;
-    out[n++] = {t, t3, s.q, v2 - (a_start * t3 + j3 * t3 * t3 / 2), a_start, j3};
+  if (r.t3 > 0) {
+    const double a_start = a2 - r.j3 * r.t3;
+    out[n++] = {t, r.t3, s.q, v2 - (a_start * r.t3 + r.j3 * r.t3 * r.t3 / 2), a_start, r.j3};
   }
   return n;
 }
@@ -114,11 +116,23 @@ double append_ramp_acc(std::vector<Piece>& out, double t, double q, double v1, d
 
 RampSpan ramp_span(double v1, double a1, double v2, double a2, double a_max, double j_max) {
   if (a1 == 0 && a2 == 0) return {ramp_time_inline(v2 - v1, a_max, j_max), (v1 + v2) / 2 * ramp_time_inline(v2 - v1, a_max, j_max)};
-  Piece ps[3];
-  const int n = acc_ramp_pieces(0, 0, v1, a1, v2, a2, a_max, j_max, ps);
-  if (n == 0) return {};
-  const Piece& last = ps[n - 1];
-  return {last.t0 + last.dt, eval_piece(last, last.dt).q};
+  // acc_ramp_pieces' arithmetic without the pieces (this runs inside the approach's root search)
+  const AccRamp r = acc_ramp(v1, a1, v2, a2, a_max, j_max);
+  double q = 0, v = v1;
+  if (r.t1 > 0) {
+    const double s = r.t1;
+    q = s * (v1 + s * (a1 / 2 + s * r.j1 / 6));
+    v = v1 + s * (a1 + s * r.j1 / 2);
+  }
+  if (r.t2 > 0) {
+    const double s = r.t2;
+    q = q + s * (v + s * (r.ap / 2 + s * 0 / 6));
+  }
+  if (r.t3 > 0) {
+    const double s = r.t3, a_start = a2 - r.j3 * s, v_start = v2 - (a_start * s + r.j3 * s * s / 2);
+    q = q + s * (v_start + s * (a_start / 2 + s * r.j3 / 6));
+  }
+  return {r.t1 + r.t2 + r.t3, q};
 }
 
 namespace {

@@ -23,7 +23,9 @@ struct Piece {
 struct JointState {
   double q = 0, dq = 0, ddq = 0;
 };
-JointState eval_piece(const Piece& p, double s);
+inline JointState eval_piece(const Piece& p, double s) {  // inline: it runs inside every search
+  return {p.q + s * (p.dq + s * (p.ddq / 2 + s * p.jerk / 6)), p.dq + s * (p.ddq + s * p.jerk / 2), p.ddq + s * p.jerk};
+}
 
 //! Limits of one joint (symmetric velocity, acceleration, jerk) [rad/s, rad/s^2, rad/s^3].
 //! jerk = infinity gives the acceleration-limited (second-order) model.
