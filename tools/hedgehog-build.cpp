@@ -71,6 +71,9 @@ void usage(FILE* out, const cli::OutputOptions& std_opts, const cli::SceneOption
       "                          limit (the arm reaches and brakes from every stored speed;\n"
       "                          the profile's joint_acceleration_max); constant: dq_max,\n"
       "                          the report's model [stoppable]\n"
+      "      --no-accel-cap      keep vmax where the tip's own acceleration at release (J'(q) q',\n"
+      "                          growing with the speed squared) breaks the profile's Cartesian\n"
+      "                          acceleration limits [capped to them]\n"
       "Scene (configurations within the clearance of the mount, at any turn of joint 1, or of\n"
       "the arm itself are left out):\n",
       kKinds.names().c_str(), kSvJacobians.names().c_str(), kBinnings.names().c_str(), kLps.names().c_str());
@@ -100,7 +103,7 @@ GridAxis axis_of(const cli::Range& r) { return GridAxis{r.start, r.step, r.count
 
 enum Opt {
   kKind = 1000, kD, kZ, kPhi, kGamma, kDq, kMargin, kMeshJoints, kSvMin, kSvJacobian,
-  kBin, kTol, kLp, kNoCart, kKeep, kShard, kMerge, kMaxMem, kSpeedLimits
+  kBin, kTol, kLp, kNoCart, kKeep, kShard, kMerge, kMaxMem, kSpeedLimits, kNoAccelCap
 };
 
 int body(int argc, char** argv) {
@@ -120,7 +123,8 @@ int body(int argc, char** argv) {
        {"lp", required_argument, kLp},           {"no-cartesian-limit", no_argument, kNoCart},
        {"keep", required_argument, kKeep},       {"shard", required_argument, kShard},
        {"merge", no_argument, kMerge},           {"max-memory", required_argument, kMaxMem},
-       {"speed-limits", required_argument, kSpeedLimits}},
+       {"speed-limits", required_argument, kSpeedLimits},
+       {"no-accel-cap", no_argument, kNoAccelCap}},
       {&robot_opts, &scene_opts, &threads, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); });
 
   HedgehogOptions opt;
@@ -130,6 +134,7 @@ int body(int argc, char** argv) {
   opt.bin = Binning::tolerance;
   opt.keep = 4;
   opt.scene = true;
+  opt.accel_cap = true;
   opt.grid.d = axis_of(cli::parse_range("--d", "0:0.05:1.2"));
   opt.grid.z = axis_of(cli::parse_range("--z", "0:0.05:1.2"));
   opt.grid.phi = axis_of(cli::parse_range("--phi", "-90:15:90deg", true));
@@ -165,6 +170,7 @@ int body(int argc, char** argv) {
           throw usage_error("--speed-limits: '" + arg + "' is not one of stoppable, constant");
         opt.stoppable = arg == "stoppable";
         break;
+      case kNoAccelCap: opt.accel_cap = false; break;
       case kKeep: opt.keep = static_cast<int>(cli::parse_int("--keep", arg, 1, 1000)); break;
       case kShard: {
         const auto slash = arg.find('/');

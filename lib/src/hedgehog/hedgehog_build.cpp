@@ -23,6 +23,7 @@
 #include "throwkit/lp/speed_dual.hpp"
 #include "throwkit/lp/velocity_lp.hpp"
 #include "throwkit/robot/ready_pose.hpp"
+#include "throwkit/robot/tip_motion.hpp"
 
 namespace throwkit {
 
@@ -191,7 +192,7 @@ class CellWorker {
       for (int b = 0; b < nb; ++b) {
         double ub, sp;
         bounds(cand_[b], f, &ub, &sp);
-        insert(d, std::min(cap, sp), cand_[b].mesh);
+        insert(d, accel_capped(cand_[b], f, std::min(cap, sp)), cand_[b].mesh);
       }
       return;
     }
@@ -209,7 +210,8 @@ class CellWorker {
         first = b;
       }
     }
-    if (K_ > 1) T = -1;  // the block's best lb only bounds the single best
+    // the block's best lb only bounds the single best, and not once the acceleration cap applies
+    if (K_ > 1 || opt_.accel_cap) T = -1;
     double* bv = &best_v_[d * K_];
     int64_t* bi = &best_i_[d * K_];
     for (int step = 0; step < nb; ++step) {
@@ -232,7 +234,7 @@ class CellWorker {
         if (s < 0) s = general_lp(c, f, nullptr);
         v = std::min(cap, std::min(ub_[b], std::max(sp_[b], s)));
       }
-      insert(d, v, c.mesh);
+      insert(d, accel_capped(c, f, v), c.mesh);
     }
   }
 
@@ -275,6 +277,22 @@ class CellWorker {
     for (int i = 0; i < n_; ++i) dq[i] *= scale;
   }
 
+  //! With HedgehogOptions::accel_cap: speed v of candidate c along f lowered until the tip's own
+  //! acceleration J̇(q) q̇ (which grows with the speed squared) is within the Cartesian limits.
+  //! The kept values are these, so sharded and whole builds rank the same.
+  double accel_capped(const Candidate& c, const DirFrame& f, double v) {
+    if (!opt_.accel_cap || !(v > 0)) return v;
+    double q[kMaxDof], dq[kMaxDof];
+    const double zero[kMaxDof] = {};
+    setup_.mesh.config(c.mesh, q);
+    velocity(c, f, v, dq);
+    const TipMotion m = tip_.twist_rate(q, dq, zero);
+    double s2 = 1;
+    if (m.a.norm() > setup_.cart_accel) s2 = std::min(s2, setup_.cart_accel / m.a.norm());
+    if (m.dw.norm() > setup_.rot_accel) s2 = std::min(s2, setup_.rot_accel / m.dw.norm());
+    return s2 < 1 ? v * std::sqrt(s2) : v;
+  }
+
   void finalize(double* vmax, int64_t* slot_mesh, double* dq_max) {
     const int64_t D = static_cast<int64_t>(dirs_.size());
     Candidate c;
@@ -310,6 +328,7 @@ class CellWorker {
   std::vector<double> best_v_;
   std::vector<int64_t> best_i_;
   FullSpeedLp lp_;
+  TipMotionModel tip_{setup_.chain};
 };
 
 
@@ -317,7 +336,10 @@ class CellWorker {
 }  // namespace
 
 HedgehogSetup prepare_hedgehog(const RobotModel& robot, const LimitsProfile& profile, const HedgehogOptions& opt) {
-  return prepare_hedgehog(robot, profile.cart_speed_max, opt, profile.ddq_max);
+  HedgehogSetup s = prepare_hedgehog(robot, profile.cart_speed_max, opt, profile.ddq_max);
+  s.cart_accel = profile.cart_accel_max;
+  s.rot_accel = profile.cart_rot_accel_max;
+  return s;
 }
 
 HedgehogSetup prepare_hedgehog(const RobotModel& robot, double cart_speed_max, const HedgehogOptions& opt) {

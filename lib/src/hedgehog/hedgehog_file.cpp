@@ -116,6 +116,7 @@ Metadata hedgehog_metadata(const HedgehogOptions& opt, const HedgehogSetup& setu
   add("cartesian_limit", tkb::format_bool(opt.cartesian_limit));
   add("cap", format_double(setup.cap));
   add("speed_limits", opt.stoppable ? "stoppable" : "constant");
+  add("accel_cap", tkb::format_bool(opt.accel_cap));
   if (opt.scene) {
     add("mount", scene::mount_kind_name(opt.mount.kind));
     add("mount_size", format_double(opt.mount.size.x()) + "," + format_double(opt.mount.size.y()));

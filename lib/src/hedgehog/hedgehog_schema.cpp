@@ -38,6 +38,9 @@ tkb::Schema make() {
       {"speed_limits", MetaType::choice, "", "`stoppable`: each meshed joint's speed bound is min(dq_max, sqrt(2 ddq_max d)), "
        "d the distance to its nearer position limit (the arm reaches and brakes from every stored speed); `constant`: "
        "dq_max (the report's model; files without the key)", tkb::Presence::optional, {"stoppable", "constant"}},
+      {"accel_cap", MetaType::boolean, "", "whether each `vmax` was capped so that the tip's own acceleration J̇(q) q̇ "
+       "at that speed is within the profile's Cartesian acceleration limits (files without the key: false)",
+       tkb::Presence::optional},
       {"mount", MetaType::choice, "", "configurations within `clearance` of this mount (at any turn of joint 1) or of "
        "the arm itself were left out; absent: every configuration was kept (`--no-scene`)", tkb::Presence::optional,
        {"pedestal", "table"}},

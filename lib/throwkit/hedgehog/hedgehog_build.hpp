@@ -50,6 +50,11 @@ struct HedgehogOptions {
   //! joints, set online, keep dq_max_i). Needs the profile's accelerations (prepare_hedgehog);
   //! false: constant bounds dq_max_i, the report's model.
   bool stoppable = false;
+  //! Cap each kept configuration's speed so that the tip's own acceleration at release, J̇(q) q̇
+  //! (it grows with the speed squared), stays within the profile's Cartesian acceleration limits,
+  //! translation and rotation: a release faster than that would need a joint acceleration the
+  //! approach cannot hold (docs/hedgehog.md). Needs the profile (prepare_hedgehog with it).
+  bool accel_cap = false;
   //! Leave out configurations in which an arm shape comes within `clearance` of the mount block
   //! (its footprint widened to the square that holds it at every turn of joint 1, which the query
   //! sets online) or of another arm shape (docs/hedgehog.md); false: every configuration, as the
@@ -88,6 +93,8 @@ struct HedgehogSetup {
   std::shared_ptr<const scene::ClearanceChecker> scene_check;
   std::vector<scene::Aabb> scene_boxes;
   double cap = std::numeric_limits<double>::infinity();  //!< vmax cap [m/s]
+  //! With HedgehogOptions::accel_cap: the profile's Cartesian acceleration limits [m/s^2, rad/s^2]
+  double cart_accel = std::numeric_limits<double>::infinity(), rot_accel = std::numeric_limits<double>::infinity();
   Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();  //!< d and azimuth are measured from here
   std::vector<std::pair<int64_t, int64_t>> shard_runs;  //!< this shard's mesh index runs [begin, end)
   int64_t shard_size = 0;               //!< configurations in shard_runs
