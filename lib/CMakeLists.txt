@@ -28,6 +28,7 @@ add_library(throwkit SHARED
   # robot
   src/robot/joint_mesh.cpp
   src/robot/kinematics.cpp
+  src/robot/limit_scale.cpp
   src/robot/limits_profile.cpp
   src/robot/revolute_chain.cpp
   src/robot/ready_pose.cpp

@@ -110,6 +110,7 @@ set_tests_properties(slurm_hedgehog PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 R
 
 # throw-traj (issue 10)
 throwkit_test(test_trajectory test_trajectory.cpp)
+throwkit_test(test_limit_scale test_limit_scale.cpp)
 throwkit_test(test_tip_motion test_tip_motion.cpp)
 add_executable(make_throwset make_throwset.cpp)
 target_link_libraries(make_throwset PRIVATE throwkit throwkit_warnings)

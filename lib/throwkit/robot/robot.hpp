@@ -79,6 +79,12 @@ class RobotModel {
   int dof() const { return static_cast<int>(joint_names_.size()); }
   const KDL::Chain& chain() const { return chain_; }
   const JointLimits& limits() const { return limits_; }
+  //! A copy whose joint speed limits are `factor` times these (derating, limit_scale.hpp).
+  RobotModel with_speed_scale(double factor) const {
+    RobotModel r = *this;
+    r.limits_.dq_max *= factor;
+    return r;
+  }
   const std::vector<std::string>& joint_names() const { return joint_names_; }
   //! Every link from the base link to the tip link, in order, with its collision elements.
   const std::vector<ChainLink>& path_links() const { return path_links_; }
