@@ -1,6 +1,7 @@
 #include "throwkit/hedgehog/hedgehog_schema.hpp"
 
 #include "throwkit/io/provenance.hpp"
+#include "throwkit/robot/limit_scale.hpp"
 
 namespace throwkit {
 
@@ -70,6 +71,7 @@ tkb::Schema make() {
       {"shard_rule", MetaType::choice, "", "how `shard` splits the mesh: `rows` (above); absent in files written before the rule, which took contiguous index ranges and cannot be merged with these", opt, {"rows"}},
       {"merged_from", MetaType::text, "", "merged files only: `N shards`", opt, {}, "", true},
   };
+  keys.push_back(limit_scale_key());
   for (const HedgehogCountKey& c : hedgehog_count_keys())
     keys.push_back({c.key, MetaType::integer, "", c.description, req, {}, "", true});
   return tkb::schema_with_provenance(tkb::kKindHedgehog, true, arrays, keys);

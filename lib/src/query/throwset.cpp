@@ -22,7 +22,7 @@ tkb::Schema make() {
        "(the release joint acceleration: throw-plan's, zero from hedgehog-query; files without it read as zero)",
        "", "one row per throw: the targets in input order (`target_index`, 0-based), each target's throws best first"},
   };
-  const std::vector<tkb::KeySpec> keys = {
+  std::vector<tkb::KeySpec> keys = {
       {"hedgehog", MetaType::text, "", "path of the HEDGEHOG file"},
       {"brt", MetaType::text, "", "path of the BRT file"},
       {"gravity", MetaType::real, "m/s^2", "the BRT's g"},
@@ -40,6 +40,7 @@ tkb::Schema make() {
       {"rows", MetaType::integer, "", "rows of `throws`"},
       {"units", MetaType::text, "", "human-readable units of the columns"},
   };
+  keys.push_back(limit_scale_key());
   return tkb::schema_with_provenance(kKindThrowset, true, arrays, keys);
 }
 
@@ -103,6 +104,7 @@ void write_throwset(const std::string& path, const ThrowsetRun& run, const std::
   w.set_meta("cartesian_limit", run.cartesian_limit);
   w.set_meta("cap", run.cap);
   w.set_meta("rotation_cap", run.rotation_cap);
+  if (!run.limit_scale.unit()) w.set_meta("limit_scale", run.limit_scale.text());
   w.set_meta("dof", static_cast<long>(dof));
   w.set_meta("targets", static_cast<long>(results.size()));
   w.set_meta("rows", rows);

@@ -91,6 +91,7 @@ tkb::SchemaWriter make_trajectory_writer(const std::vector<TrajectoryRecord>& re
   w.set_meta("rate", meta.rate);
   w.set_meta("release_delay", meta.release_delay);
   w.set_meta("cartesian_limit", meta.cartesian);
+  if (!meta.limit_scale.unit()) w.set_meta("limit_scale", meta.limit_scale.text());
   w.set_meta("dof", n);
   w.set_meta("count", static_cast<long>(records.size()));
   if (meta.scene) scene::write_scene_meta(w, *meta.scene);
@@ -115,6 +116,7 @@ TrajectoryFile read_trajectory_file(const std::string& path) {
   m.release_delay = f.meta_double("release_delay");
   m.cartesian = f.meta_required("cartesian_limit") == "true";
   m.scene = scene::read_scene_meta(f);
+  if (const auto s = f.meta("limit_scale")) m.limit_scale = limit_scale_of({{"limit_scale", *s}}, path);
   const double dof_d = f.meta_double("dof");
   if (!(dof_d >= 1 && dof_d <= 64) || dof_d != std::floor(dof_d))
     throw file_error(path, "metadata 'dof' must be a joint count, got " + f.meta_required("dof"));

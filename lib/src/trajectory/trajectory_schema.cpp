@@ -1,6 +1,7 @@
 #include "throwkit/trajectory/trajectory_schema.hpp"
 
 #include "throwkit/io/provenance.hpp"
+#include "throwkit/robot/limit_scale.hpp"
 #include "throwkit/scene/scene_meta.hpp"
 #include "throwkit/trajectory/trajectory_file.hpp"
 
@@ -35,6 +36,7 @@ tkb::Schema make() {
       {"dof", MetaType::integer, "", "joints `n`"},
       {"count", MetaType::integer, "", "rows of `throws`"},
   };
+  keys.push_back(limit_scale_key());
   for (const tkb::KeySpec& k : scene::scene_keys()) keys.push_back(k);
   return tkb::schema_with_provenance(kKindTrajectory, true, arrays, keys);
 }

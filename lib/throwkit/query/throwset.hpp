@@ -10,6 +10,7 @@
 #include "throwkit/brt/brt_file.hpp"
 #include "throwkit/io/schema.hpp"
 #include "throwkit/query/throw_query.hpp"
+#include "throwkit/robot/limit_scale.hpp"
 
 namespace throwkit::query {
 
@@ -27,6 +28,7 @@ struct ThrowsetRun {
   bool cartesian_limit = false;
   double cap = INFINITY, rotation_cap = INFINITY;  //!< [m/s], [rad/s]
   QueryOptions options;
+  LimitScale limit_scale;  //!< the derating of the query's limits (`limit_scale`, absent = 1)
 };
 
 //! A run's description from its parts (cartesian_limit: a finite speed cap).

@@ -10,6 +10,7 @@
 
 #include "throwkit/io/schema.hpp"
 #include "throwkit/io/tkb.hpp"
+#include "throwkit/robot/limit_scale.hpp"
 #include "throwkit/scene/scene_meta.hpp"
 #include "throwkit/trajectory/throw_trajectory.hpp"
 
@@ -25,6 +26,7 @@ struct TrajectoryMeta {
   double rate = 1000;           //!< sample rate the release instant is aligned to [Hz]
   double release_delay = 0;     //!< gripper command lead [s]
   bool cartesian = true;        //!< built with the Cartesian limits enforced
+  LimitScale limit_scale;       //!< the derating planned with (`limit_scale`, absent = 1)
   std::optional<scene::SceneRecord> scene;  //!< the scene planned around (throw-plan), if any
 };
 
