@@ -1,5 +1,6 @@
 #include "throwkit/query/query_setup.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "throwkit/core/error.hpp"
@@ -31,10 +32,23 @@ ThrowLimits query_limits(const std::vector<std::pair<std::string, std::string>>&
     lim.ddq_max = rs.profile.ddq_max;
   }
   if (value_of(meta, "cartesian_limit", "false") == "true") {
-    lim.speed_cap = std::strtod(value_of(meta, "cap", "inf").c_str(), nullptr);
+    lim.speed_cap = std::min(std::strtod(value_of(meta, "cap", "inf").c_str(), nullptr), rs.profile.cart_speed_max);
     lim.rotation_cap = rs.profile.cart_rot_speed_max;
   }
   return lim;
+}
+
+LimitScale run_limit_scale(const std::vector<std::pair<std::string, std::string>>& meta, const std::string& hedgehog_path,
+                           const LimitScale& given, std::string* warning) {
+  const LimitScale built = limit_scale_of(meta, hedgehog_path);
+  if (warning) {
+    warning->clear();
+    if (built.velocity > given.velocity || built.cartesian_factor(1) > given.cartesian_factor(1))
+      *warning = hedgehog_path + " was built at limit scale " + built.text() + ", its speeds exceed this run's " +
+                 given.text() + ": the query keeps only the throws within this run's limits (build it at " +
+                 given.text() + " to plan from all of its cells)";
+  }
+  return smaller_limit_scale(built, given);
 }
 
 }  // namespace throwkit::query
