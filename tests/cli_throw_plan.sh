@@ -122,6 +122,38 @@ printf 'panda_link4 capsule 0 0 0 1\n' >"$T/bad.collision"
 run 3 "${H[@]}" --target 1,0.4,0 --collision "$T/bad.collision"
 one_line "collision file" ".*bad.collision: line 1"
 
+# --limit-scale: a plan below the hedgehog's scale warns once (its speeds exceed the plan's) and
+# records its scale in the TRAJECTORY and the THROWSET; a hedgehog built at 0.8 records it, and a
+# plan with it runs at the smaller scale, kind by kind.
+run 0 "${H[@]}" --target 1,0.4,0 --limit-scale 0.8 -o "$T/p08.tkb" --throwset "$T/p08_ts.tkb" --samples "$T/p08.csv"
+[ "$(grep -c 'warning: .*hh.tkb was built at limit scale 1, its speeds exceed this run.s 0.8' "$T/err")" -eq 1 ] ||
+  fail "plan at 0.8 with a hedgehog at 1: no one-line warning: $(cat "$T/err")"
+[ "$("$BIN/tk-info" --get limit_scale "$T/p08.tkb")" = 0.8 ] || fail "plan at 0.8: TRAJECTORY limit_scale"
+[ "$("$BIN/tk-info" --get limit_scale "$T/p08_ts.tkb")" = 0.8 ] || fail "plan at 0.8: THROWSET limit_scale"
+awk -F, 'BEGIN { split("2.175 2.175 2.175 2.175 2.61 2.61 2.61", V, " "); split("15 7.5 10 12.5 15 20 20", A, " ") }
+  NR == 1 { next }
+  { for (i = 1; i <= 7; i++) {
+      v = $(9 + i); a = $(16 + i); if (v < 0) v = -v; if (a < 0) a = -a
+      if (v > 0.8 * V[i] * (1 + 1e-9) || a > 0.8 * A[i] * (1 + 1e-9)) { print "joint " i " at t " $2 ": " v ", " a; exit 1 } } }' \
+  "$T/p08.csv" >"$T/chk" || fail "plan at 0.8: samples above 0.8 of the limits: $(cat "$T/chk")"
+"$BIN/tk-info" --get limit_scale "$T/plan.tkb" >/dev/null 2>&1 && fail "plan at 1: limit_scale recorded (absent = 1)"
+"$BIN/hedgehog-build" -q --limit-scale 0.8 -o "$T/hh08.tkb" || fail "hedgehog-build --limit-scale 0.8"
+[ "$("$BIN/tk-info" --get limit_scale "$T/hh08.tkb")" = 0.8 ] || fail "hedgehog at 0.8: limit_scale"
+awk -v a="$("$BIN/tk-info" --get cap "$T/hh08.tkb")" 'BEGIN { exit !(a > 1.359 && a < 1.361) }' ||
+  fail "hedgehog at 0.8: cap $("$BIN/tk-info" --get cap "$T/hh08.tkb"), want 0.8 x 1.7"
+run 0 --hedgehog "$T/hh08.tkb" --brt "$T/brt.tkb" --target 1,0.4,0 -o "$T/h08.tkb"
+! grep -q warning "$T/err" || fail "plan at 1 with a hedgehog at 0.8 warns: $(cat "$T/err")"
+[ "$("$BIN/tk-info" --get limit_scale "$T/h08.tkb")" = 0.8 ] || fail "plan with a hedgehog at 0.8: not at its scale"
+run 0 --hedgehog "$T/hh08.tkb" --brt "$T/brt.tkb" --target 1,0.4,0 -o "$T/h08j.tkb" --limit-scale jerk=0.5
+[ "$("$BIN/tk-info" --get limit_scale "$T/h08j.tkb")" = "velocity=0.8,acceleration=0.8,jerk=0.5,cartesian=1" ] ||
+  fail "plan jerk=0.5 with a hedgehog at 0.8: $("$BIN/tk-info" --get limit_scale "$T/h08j.tkb")"
+! grep -q warning "$T/err" || fail "jerk=0.5 with a hedgehog at 0.8 warns: $(cat "$T/err")"
+for bad in 0 -1 1.01 nan velocity=2 speed=0.5; do
+  run 2 "${H[@]}" --target 1,0.4,0 --limit-scale "$bad"
+  one_line "--limit-scale $bad" "--limit-scale: "
+done
+"$BIN/throw-plan" --help | grep -q -- '--limit-scale S' || fail "--help has no --limit-scale"
+
 # Nothing planned: exit 1, the rows still written, no TRAJECTORY.
 run 1 "${H[@]}" --target 6,0,0 -o "$T/none.tkb"
 [ ! -e "$T/none.tkb" ] || fail "exit 1 left a TRAJECTORY"

@@ -154,5 +154,49 @@ cmp -s "$T/s.csv" "$T/t.csv" || fail "--samples differs from --csv"
 run 2 --q $Q --dq $DQ --format jsonl
 one_line_error "--format without --samples" "--format: has no effect without --samples FILE"
 
+# --limit-scale: derated limits. At 0.5 every joint sample and every proved Cartesian peak is within
+# half the Panda's limits, the file records limit_scale, and the motion takes longer than at 1.
+DQH=0,0.6,0,0.5,0,0.25,0
+run 0 --q $Q --dq $DQH -o "$T/full.tkb" --csv "$T/full.csv" -q
+run 0 --q $Q --dq $DQH -o "$T/half.tkb" --csv "$T/half.csv" --limit-scale 0.5 -q
+[ "$("$BIN/tk-info" --get limit_scale "$T/half.tkb")" = "0.5" ] || fail "--limit-scale 0.5: limit_scale not recorded"
+"$BIN/tk-info" --get limit_scale "$T/full.tkb" >/dev/null 2>&1 && fail "scale 1: limit_scale recorded (absent = 1)"
+awk -F, 'BEGIN { split("2.175 2.175 2.175 2.175 2.61 2.61 2.61", V, " "); split("15 7.5 10 12.5 15 20 20", A, " ") }
+  NR == 1 { next }
+  { for (i = 1; i <= 7; i++) {
+      v = $(9 + i); a = $(16 + i); if (v < 0) v = -v; if (a < 0) a = -a
+      if (v > 0.5 * V[i] * (1 + 1e-9)) { print "dq" i " " v " at t " $2; bad = 1; exit 1 }
+      if (a > 0.5 * A[i] * (1 + 1e-9)) { print "ddq" i " " a " at t " $2; bad = 1; exit 1 } } }
+  END { exit bad }' "$T/half.csv" >"$T/chk" || fail "--limit-scale 0.5 samples above half the limits: $(cat "$T/chk")"
+"$BIN/tk-dump" "$T/half.tkb" throws >"$T/half_throws.csv" 2>"$T/err" || fail "tk-dump half.tkb: $(cat "$T/err")"
+"$BIN/tk-dump" "$T/full.tkb" throws >"$T/full_throws.csv" 2>"$T/err" || fail "tk-dump full.tkb: $(cat "$T/err")"
+col() {  # col FILE NAME: the value of column NAME in the first data row
+  awk -F, -v n="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == n) c = i; next } NR == 2 { print $c }' "$1"
+}
+awk -v v="$(col "$T/half_throws.csv" peak_v)" -v a="$(col "$T/half_throws.csv" peak_a)" \
+    -v j="$(col "$T/half_throws.csv" peak_j)" -v w="$(col "$T/half_throws.csv" peak_w)" \
+    -v dw="$(col "$T/half_throws.csv" peak_dw)" -v ddw="$(col "$T/half_throws.csv" peak_ddw)" \
+    'BEGIN { s = 1 + 1e-9; exit !(v != "" && v <= 0.85 * s && a <= 6.5 * s && j <= 3250 * s && w <= 1.25 * s && dw <= 12.5 * s && ddw <= 6250 * s) }' ||
+  fail "--limit-scale 0.5: Cartesian peaks above half the limits: $(head -2 "$T/half_throws.csv")"
+awk -v h="$(col "$T/half_throws.csv" approach)" -v f="$(col "$T/full_throws.csv" approach)" \
+    -v hb="$(col "$T/half_throws.csv" braking)" -v fb="$(col "$T/full_throws.csv" braking)" \
+    'BEGIN { exit !(h > f && hb > fb) }' || fail "--limit-scale 0.5 is not slower than 1: approach $(col "$T/half_throws.csv" approach) vs $(col "$T/full_throws.csv" approach)"
+# per kind: only the accelerations and jerks derated, recorded as such
+run 0 --q $Q --dq $DQH -o "$T/aj.tkb" --limit-scale acceleration=0.5,jerk=0.5 -q
+[ "$("$BIN/tk-info" --get limit_scale "$T/aj.tkb")" = "velocity=1,acceleration=0.5,jerk=0.5,cartesian=1" ] ||
+  fail "per-kind limit_scale: $("$BIN/tk-info" --get limit_scale "$T/aj.tkb")"
+# the release state above the derated joint speeds is refused like one above the limits
+run 2 --q $Q --dq $DQ --limit-scale 0.5
+grep -q 'exceeds its limit 1.0875 rad/s' "$T/err" || fail "release above the derated speed: $(cat "$T/err")"
+# bad values: exit 2 naming the flag, nothing written
+for bad in 0 -0.5 1.5 nan inf speed=0.5 velocity=0 jerk= velocity=0.5,velocity=0.5 ''; do
+  run 2 --q $Q --dq $DQH --limit-scale "$bad" -o "$T/bad.tkb"
+  grep -q '^throw-traj: --limit-scale: ' "$T/err" || fail "--limit-scale '$bad': $(cat "$T/err")"
+  [ "$(wc -l <"$T/err")" -eq 1 ] || fail "--limit-scale '$bad': stderr not one line"
+  [ ! -e "$T/bad.tkb" ] || fail "--limit-scale '$bad': wrote a file"
+done
+"$BIN/throw-traj" --help | grep -q -- '--limit-scale S' || fail "--help has no --limit-scale"
+"$BIN/throw-traj" --help | grep -q '\[1: every limit at 100 %\]' || fail "--help has no --limit-scale default"
+
 [ "$fails" -eq 0 ] && echo "cli_throw_traj: all passed"
 exit $((fails > 0))

@@ -71,9 +71,13 @@ void usage(FILE* out, const cli::OutputOptions& std_opts, const cli::SceneOption
       "                          limit (the arm reaches and brakes from every stored speed;\n"
       "                          the profile's joint_acceleration_max); constant: dq_max,\n"
       "                          the report's model [stoppable]\n"
-      "Scene (configurations within the clearance of the mount, at any turn of joint 1, or of\n"
-      "the arm itself are left out):\n",
+      ,
       kKinds.names().c_str(), kSvJacobians.names().c_str(), kBinnings.names().c_str(), kLps.names().c_str());
+  cli::LimitScaleOption::help(out);
+  std::fputs("                           (recorded as limit_scale; vmax from the derated joint speeds,\n"
+             "                           accelerations and Cartesian speed cap)\n"
+             "Scene (configurations within the clearance of the mount, at any turn of joint 1, or of\n"
+             "the arm itself are left out):\n", out);
   scene_opts.help(out);
   std::fputs("Run:\n", out);
   cli::ThreadsOption::help(out);
@@ -105,6 +109,7 @@ enum Opt {
 
 int body(int argc, char** argv) {
   cli::RobotOptions robot_opts;
+  cli::LimitScaleOption scale_opt;
   cli::ThreadsOption threads;
   cli::SceneOptions scene_opts(false);
   cli::OutputOptions std_opts("output .tkb ('-' = stdout) [required]", "no progress bar or summary");
@@ -121,7 +126,7 @@ int body(int argc, char** argv) {
        {"keep", required_argument, kKeep},       {"shard", required_argument, kShard},
        {"merge", no_argument, kMerge},           {"max-memory", required_argument, kMaxMem},
        {"speed-limits", required_argument, kSpeedLimits}},
-      {&robot_opts, &scene_opts, &threads, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); });
+      {&robot_opts, &scale_opt, &scene_opts, &threads, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); });
 
   HedgehogOptions opt;
   // the tool's defaults (docs/hedgehog.md): speeds the arm can reach and brake from, the report's
@@ -204,6 +209,7 @@ int body(int argc, char** argv) {
                                                  {kShard, "--shard"}, {kSpeedLimits, "--speed-limits"}};
     for (const auto& [code, flag] : built)
       if (given.count(code)) throw usage_error(std::string(flag) + ": has no effect with --merge (the shards carry it)");
+    if (!scale_opt.scale.unit()) throw usage_error("--limit-scale: has no effect with --merge (the shards carry it)");
   }
   if (opt.grid.kind == HedgehogKind::mobile && d_given) throw usage_error("--d: the mobile kind has no d key");
   require_writable_folder(out);  // before a build that may take minutes, not after it
@@ -224,7 +230,7 @@ int body(int argc, char** argv) {
   }
   cli::no_more_arguments(argc, argv);
 
-  const RobotSetup loaded = robot_opts.load();
+  const RobotSetup loaded = scale_opt.apply(robot_opts.load());  // derated by --limit-scale
   const RobotModel& robot = loaded.robot;
   cli::check_outputs({{"-o", out}}, {{"--robot", robot.urdf_path()}, {"--limits", loaded.limits_path}});
 
@@ -232,7 +238,8 @@ int body(int argc, char** argv) {
   if (setup.memory_estimate > max_memory)
     throw usage_error("the build needs about " + cli::human_bytes(static_cast<double>(setup.memory_estimate)) + " of memory, more than --max-memory " +
                       cli::human_bytes(static_cast<double>(max_memory)) + " (raise --max-memory, use --shard or a coarser --dq)");
-  const Metadata meta = hedgehog_metadata(opt, setup, robot, loaded.limits_path, command);
+  Metadata meta = hedgehog_metadata(opt, setup, robot, loaded.limits_path, command);
+  add_limit_scale(meta, scale_opt.scale);
 
   const auto t0 = std::chrono::steady_clock::now();
   Progress progress("hedgehog-build", !quiet && stderr_is_terminal());

@@ -89,7 +89,12 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts) {
   cli::RobotOptions::help(out);
   std::fputs(
       "                           [the robot, profile and chain the hedgehog was built for; given\n"
-      "                           ones must be those (SHA-256 checked)]\n"
+      "                           ones must be those (SHA-256 checked)]\n",
+      out);
+  cli::LimitScaleOption::help(out);
+  std::fputs(
+      "                           (the query runs at the smaller of this and the hedgehog's\n"
+      "                           limit_scale, kind by kind)\n"
       "      --format F           csv or jsonl [csv]\n"
       "      --throwset FILE      also write the verified throws as a THROWSET .tkb\n"
       "      --stats              timing summary on stderr (median, p90, p99, max per reached target; batch)\n"
@@ -133,6 +138,7 @@ int body(int argc, char** argv) {
   enum { kHh = 1000, kBrt, kTarget, kTargets, kMethod, kMatch, kBrtBin, kZTol, kGTol, kTol, kMargin, kSelect,
          kAll, kMaxCand, kRaw, kFormat, kThrowset, kStats, kMatchOnly, kStoppable, kSpeedLimits };
   cli::RobotOptions robot_opts;
+  cli::LimitScaleOption scale_opt;
   cli::OutputOptions std_opts("rows to FILE instead of stdout (written atomically)", "no summary line on stderr", "-");
   cli::OptionParser args(
       "hedgehog-query",
@@ -147,7 +153,7 @@ int body(int argc, char** argv) {
        {"throwset", required_argument, kThrowset}, {"stats", no_argument, kStats},
        {"match-only", no_argument, kMatchOnly},  {"verbose", no_argument, 'v'},
        {"stoppable", no_argument, kStoppable},   {"speed-limits", required_argument, kSpeedLimits}},
-      {&robot_opts, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); }, "v");
+      {&robot_opts, &scale_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts); }, "v");
 
   q::QueryOptions opt;
   std::string hh_path, brt_path, targets_path, throwset;
@@ -212,7 +218,11 @@ int body(int argc, char** argv) {
   // Load and cross-check the files before reading any target from stdin.
   const throwkit::MappedHedgehog hh = throwkit::map_hedgehog(hh_path);
   const throwkit::brt::BrtFile brt = throwkit::brt::read_brt(brt_path);
-  const throwkit::RobotSetup rs = robot_opts.load_for(hh.meta, hh_path);
+  // the derating: the smaller of the hedgehog's and --limit-scale's joint and Cartesian speeds
+  std::string scale_warning;
+  const throwkit::LimitScale limit_scale = q::run_limit_scale(hh.meta, hh_path, scale_opt.scale, &scale_warning);
+  if (!scale_warning.empty() && !quiet) std::fprintf(stderr, "hedgehog-query: warning: %s\n", scale_warning.c_str());
+  const throwkit::RobotSetup rs = throwkit::scale_limits(robot_opts.load_for(hh.meta, hh_path), limit_scale);
   cli::check_outputs({{"-o", output}, {"--throwset", throwset}}, {{"--hedgehog", hh_path}, {"--brt", brt_path},
                      {"--targets", targets_path}, {"--robot", rs.robot.urdf_path()}, {"--limits", rs.limits_path}});
   const q::ThrowLimits lim = q::query_limits(hh.meta, rs, speeds);
@@ -295,8 +305,9 @@ int body(int argc, char** argv) {
   });
 
   if (!throwset.empty()) {
-    const q::ThrowsetRun run = q::throwset_run_for(throwkit::robot_provenance(rs.robot, rs.limits_path), "hedgehog-query",
-                                                   cli::command_line(argc, argv), hh_path, brt_path, brt, lim, opt);
+    q::ThrowsetRun run = q::throwset_run_for(throwkit::robot_provenance(rs.robot, rs.limits_path), "hedgehog-query",
+                                             cli::command_line(argc, argv), hh_path, brt_path, brt, lim, opt);
+    run.limit_scale = limit_scale;
     q::write_throwset(throwset, run, results, dof);
   }
   if (!quiet)

@@ -95,8 +95,11 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts, const cli::SceneO
   scene_opts.help(out);
   std::fputs("\nRobot:\n", out);
   cli::RobotOptions::help(out);
+  std::fputs("                           [the robot, profile and chain the hedgehog was built for]\n", out);
+  cli::LimitScaleOption::help(out);
   std::fputs(
-      "                           [the robot, profile and chain the hedgehog was built for]\n"
+      "                           (the plan runs at the smaller of this and the hedgehog's\n"
+      "                           limit_scale, kind by kind)\n"
       "\nOutput:\n"
       "      --throwset FILE      the planned release states (last joint as rolled, with ddq) as a\n"
       "                           THROWSET\n"
@@ -153,6 +156,7 @@ int body(int argc, char** argv) {
   enum { kHh = 1000, kBrt, kTarget, kTargets, kMaxCand, kSelect, kKeep, kSpeeds, kStart, kRadius, kThrowset,
          kSamples, kPlan, kFormat, kReleaseAccel };
   cli::RobotOptions robot_opts;
+  cli::LimitScaleOption scale_opt;
   cli::ThreadsOption threads_opt;
   cli::SceneOptions scene_opts(true);
   cli::OutputOptions std_opts("the planned trajectories as a TRAJECTORY .tkb, the scene recorded:\n"
@@ -168,7 +172,7 @@ int body(int argc, char** argv) {
        {"throwset", required_argument, kThrowset}, {"samples", required_argument, kSamples},
        {"rows", required_argument, kPlan},         {"format", required_argument, kFormat},
        {"release-accel", required_argument, kReleaseAccel}},
-      {&robot_opts, &scene_opts, &threads_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); });
+      {&robot_opts, &scale_opt, &scene_opts, &threads_opt, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); });
 
   pl::ThrowPlanOptions opt;
   std::string hh_path, brt_path, targets_path, throwset, samples, rows_path = "-", start_text;
@@ -226,7 +230,11 @@ int body(int argc, char** argv) {
 
   const throwkit::MappedHedgehog hh = throwkit::map_hedgehog(hh_path);
   const throwkit::brt::BrtFile brt = throwkit::brt::read_brt(brt_path);
-  const throwkit::RobotSetup rs = robot_opts.load_for(hh.meta, hh_path);
+  // the derating: the smaller of the hedgehog's and --limit-scale's, for the query and the trajectories
+  std::string scale_warning;
+  const throwkit::LimitScale limit_scale = q::run_limit_scale(hh.meta, hh_path, scale_opt.scale, &scale_warning);
+  if (!scale_warning.empty() && !quiet) std::fprintf(stderr, "throw-plan: warning: %s\n", scale_warning.c_str());
+  const throwkit::RobotSetup rs = throwkit::scale_limits(robot_opts.load_for(hh.meta, hh_path), limit_scale);
   const throwkit::RobotModel& robot = rs.robot;
   cli::check_outputs({{"--rows", output}, {"--throwset", throwset}, {"--samples", samples}, {"-o", plan_path}},
                      {{"--hedgehog", hh_path}, {"--brt", brt_path}, {"--targets", targets_path}, {"--scene", scene_path},
@@ -365,14 +373,16 @@ int body(int argc, char** argv) {
       tj::TrajectoryMeta m = tj::trajectory_meta_for(robot, rs.limits_path, "throw-plan", cli::command_line(argc, argv));
       m.rate = 1000;
       m.cartesian = true;
+      m.limit_scale = limit_scale;
       m.scene = sc::SceneRecord{scene, ground_z, scene_opts.collision_file,
                                 given.empty() ? "" : throwkit::sha256_file_hex(scene_opts.collision_file)};
       tj::make_trajectory_writer(recs, m).write(plan_path);
     }
     if (!samples.empty()) tj::write_trajectory_csv(samples, recs, 1000, format);
     if (!throwset.empty()) {
-      const q::ThrowsetRun run = q::throwset_run_for(throwkit::robot_provenance(robot, rs.limits_path), "throw-plan",
+      q::ThrowsetRun run = q::throwset_run_for(throwkit::robot_provenance(robot, rs.limits_path), "throw-plan",
                                                      cli::command_line(argc, argv), hh_path, brt_path, brt, lim, qopt);
+      run.limit_scale = limit_scale;
       q::write_throwset(throwset, run, releases, n);
     }
   }

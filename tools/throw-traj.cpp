@@ -62,9 +62,12 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts, const cli::SceneO
       "                           0,-pi/4,0,-3pi/4,0,pi/2,pi/4 for 7 joints, else mid-range]\n",
       out);
   cli::RobotOptions::help(out);
-  std::fprintf(out,
+  std::fputs(
       "                           [-i: the robot, profile and chain the file was made for;\n"
-      "                           --q: the shipped Panda]\n"
+      "                           --q: the shipped Panda]\n",
+      out);
+  cli::LimitScaleOption::help(out);
+  std::fprintf(out,
       "      --samples FILE       samples throw,t,q1..,dq1..,ddq1..,gripper,phase at --rate [none]\n"
       "      --csv FILE           alias of --samples FILE\n"
       "      --format F           the samples as %s (JSON Lines: the CSV's names as keys) [csv]\n"
@@ -103,6 +106,7 @@ void usage(std::FILE* out, const cli::OutputOptions& std_opts, const cli::SceneO
 int body(int argc, char** argv) {
   enum { kRow = 1000, kQ, kDq, kDdq, kStart, kCsv, kRate, kDelay, kNoCart, kSelect, kFormat, kRoll };
   cli::RobotOptions robot_opts;
+  cli::LimitScaleOption scale_opt;
   cli::SceneOptions scene_opts(true);
   cli::OutputOptions std_opts("TRAJECTORY .tkb with every planned throw [none]", "no progress bar or per-throw lines on stderr");
   cli::OptionParser args("throw-traj",
@@ -114,7 +118,7 @@ int body(int argc, char** argv) {
                           {"rate", required_argument, kRate}, {"release-delay", required_argument, kDelay},
                           {"no-cartesian-limit", no_argument, kNoCart}, {"select", required_argument, kSelect},
                           {"roll", required_argument, kRoll}},
-                         {&robot_opts, &scene_opts, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); }, "i:");
+                         {&robot_opts, &scale_opt, &scene_opts, &std_opts}, [&](std::FILE* out) { usage(out, std_opts, scene_opts); }, "i:");
 
   std::string input, csv, qtext, dqtext, ddqtext, starttext, delay_text;
   long row = -1;
@@ -172,8 +176,9 @@ int body(int argc, char** argv) {
   if (!csv.empty()) throwkit::require_writable_folder(csv);
 
   // the robot a THROWSET or FLIPSET was made for, unless --robot/--limits name others (checked)
-  const throwkit::RobotSetup setup =
-      input.empty() ? robot_opts.load() : robot_opts.load_for(throwkit::tkb::File::open(input).metadata(), input);
+  // with its limits derated by --limit-scale
+  const throwkit::RobotSetup setup = scale_opt.apply(
+      input.empty() ? robot_opts.load() : robot_opts.load_for(throwkit::tkb::File::open(input).metadata(), input));
   const throwkit::RobotModel& robot = setup.robot;
   cli::check_outputs({{"-o", output}, {"--samples", csv}},
                      {{"-i", input}, {"--robot", robot.urdf_path()}, {"--limits", setup.limits_path}});
@@ -300,6 +305,7 @@ int body(int argc, char** argv) {
   m.rate = rate;
   m.release_delay = delay;
   m.cartesian = cartesian;
+  m.limit_scale = scale_opt.scale;
   if (checker)
     m.scene = throwkit::scene::SceneRecord{
         scene, ground_z, scene_opts.collision_file,

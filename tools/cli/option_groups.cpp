@@ -15,6 +15,7 @@ namespace {
 enum : int {
   kRobot = OptionGroup::kGroupIds, kLimits, kBase, kTip,  // RobotOptions
   kThreads = OptionGroup::kGroupIds + 0x100,              // ThreadsOption
+  kLimitScale = OptionGroup::kGroupIds + 0x300,           // LimitScaleOption
 };
 
 // One help line: the option text in a column of 27, then its description.
@@ -81,6 +82,26 @@ RobotSetup RobotOptions::load() const {
     throw usage_error("no --base/--tip given and the limits profile " +
                       (profile.empty() ? default_limits_profile() : profile) + " names none");
   }
+}
+
+std::vector<LongOption> LimitScaleOption::options() const { return {{"limit-scale", required_argument, kLimitScale}}; }
+
+void LimitScaleOption::parse(int id, const std::string& arg) {
+  if (id != kLimitScale) return;
+  try {
+    scale = parse_limit_scale(arg);
+  } catch (const ValueError& e) {
+    throw usage_error(std::string("--limit-scale: ") + e.what());
+  }
+}
+
+void LimitScaleOption::help(std::FILE* out) {
+  const std::string dflt = "[" + LimitScale{}.text() + ": every limit at 100 %]";
+  line(out, "      --limit-scale S", "derate the limits (docs/robot.md): one factor F in (0, 1] for");
+  line(out, "", "joint speeds, accelerations, jerks and the Cartesian limits,");
+  line(out, "", "or per kind velocity=F,acceleration=F,jerk=F,cartesian=F");
+  line(out, "", "(cartesian: the Cartesian limits only, on top of their kind's)");
+  line(out, "", dflt.c_str());
 }
 
 std::vector<LongOption> ThreadsOption::options() const { return {{"threads", required_argument, kThreads}}; }

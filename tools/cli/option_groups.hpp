@@ -1,12 +1,14 @@
 // The option groups shared by the tools (declared once: long options, parsing, help lines):
-// the robot (--robot/--limits/--base/--tip), --threads, and -o/--output, -q/--quiet.
+// the robot (--robot/--limits/--base/--tip), the derating (--limit-scale), --threads, and -o/--output, -q/--quiet.
 #pragma once
 
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/option_parser.hpp"
+#include "throwkit/robot/limit_scale.hpp"
 #include "throwkit/robot/robot.hpp"
 
 namespace throwkit::cli {
@@ -27,6 +29,20 @@ class RobotOptions : public OptionGroup {
   //! The robot a file was made for (robot_for_file): its recorded robot, profile and chain unless
   //! the options name others, which must then be the recorded ones (SHA-256).
   RobotSetup load_for(const std::vector<std::pair<std::string, std::string>>& meta, const std::string& file) const;
+};
+
+//! --limit-scale S: derating of every limit (throwkit/robot/limit_scale.hpp), one factor in (0, 1]
+//! or per kind velocity=F,acceleration=F,jerk=F,cartesian=F; default kDefaultLimitScale (none).
+class LimitScaleOption : public OptionGroup {
+ public:
+  LimitScale scale;
+
+  std::vector<LongOption> options() const override;
+  //! A bad value -> usage error naming --limit-scale.
+  void parse(int id, const std::string& arg) override;
+  static void help(std::FILE* out);
+  //! `rs` with its limits scaled (scale_limits).
+  RobotSetup apply(RobotSetup rs) const { return scale_limits(std::move(rs), scale); }
 };
 
 //! --threads N: worker threads, default 0 = every core (thread_count()).
