@@ -253,6 +253,48 @@ rm -rf "$T/w"; mkdir "$T/w"; ln -s made.tkb "$T/w/link.tkb"
 "$BIN/brt-gen" -o "$T/w/link.tkb" --land-vr 0.2:0.5:1.95 -q 2>"$T/err" || fail "brt-gen through a dangling link: $(cat "$T/err")"
 [ -L "$T/w/link.tkb" ] && [ -s "$T/w/made.tkb" ] || fail "brt-gen replaced a dangling link instead of creating its target"
 
+# ---- temp files (issue 28): one scheme, NAME.tmp.HOST.PID.RANDOM, created with O_EXCL|O_NOFOLLOW ----
+# Links planted at the old name NAME.tmp.PID for the next few thousand PIDs, to a victim file and
+# dangling: the writer follows none of them (the new scheme's names are tested in test_tkb_write).
+rm -rf "$T/ln"; mkdir "$T/ln"; echo keep >"$T/victim"
+/usr/bin/python3 - "$T/ln" "$T/victim" <<'PY2'
+import os, sys
+d, victim = sys.argv[1], sys.argv[2]
+for p in range(os.getpid() + 1, os.getpid() + 4000):
+    for n in ("x.tkb", "s.csv", "q.csv", "t.tkb"):
+        os.symlink(victim if p % 2 else d + "/gone", "%s/%s.tmp.%d" % (d, n, p))
+PY2
+"$BIN/throw-traj" "${TD[@]}" -q -o "$T/ln/x.tkb" --samples "$T/ln/s.csv" 2>"$T/err" || fail "throw-traj beside planted links: $(head -c 300 "$T/err")"
+"$BIN/hedgehog-query" --hedgehog "$W/hh.tkb" --brt "$T/b.tkb" --targets "$W/t.txt" -q -o "$T/ln/q.csv" --throwset "$T/ln/t.tkb" 2>"$T/err"
+[ $? -le 1 ] || fail "hedgehog-query beside planted links: $(head -c 300 "$T/err")"
+[ "$(cat "$T/victim")" = keep ] || fail "a link planted at NAME.tmp.PID was followed: the victim now holds $(head -c 100 "$T/victim" | od -c | head -2)"
+[ ! -e "$T/ln/gone" ] || fail "a dangling link planted at NAME.tmp.PID was followed: its target was created"
+for f in x.tkb s.csv q.csv t.tkb; do [ -f "$T/ln/$f" ] && [ ! -L "$T/ln/$f" ] || fail "$f not written beside planted links"; done
+[ "$(find "$T/ln" -type f | wc -l)" -eq 4 ] || fail "temp files left beside planted links: $(find "$T/ln" -type f | head -3)"
+# A legal name of 254 or 255 bytes (NAME_MAX) is written: the temp name is shortened, not the output.
+rm -rf "$T/w"; mkdir "$T/w"
+for n in 254 255; do
+  long=$(printf 'n%.0s' $(seq $((n - 4))))
+  "$BIN/brt-gen" -q -o "$T/w/$long.tkb" --land-vr 1 --land-vz -3 2>"$T/err" || fail "brt-gen -o a $n-byte name: exit $? ($(head -c 300 "$T/err"))"
+  "$BIN/throw-traj" "${TD[@]}" -q -o "$T/w/${long}.trj" --samples "$T/w/${long}.csv" 2>"$T/err" ||
+    fail "throw-traj -o and --samples with $n-byte names: exit $? ($(head -c 300 "$T/err"))"
+  for e in tkb trj csv; do [ -s "$T/w/$long.$e" ] || fail "the $n-byte .$e output is missing"; done
+done
+[ "$(ls "$T/w" | wc -l)" -eq 6 ] || fail "long names left: $(ls "$T/w" | grep -v '^n*\.[a-z]*$' | head -3)"
+# Stale temps: removed only when this host's, of a process that is gone and over an hour old;
+# another host's (Slurm shards share folders across nodes), a live process's or a young one stay.
+rm -rf "$T/w"; mkdir "$T/w"
+host=$(uname -n | cut -d. -f1 | sed 's/[^A-Za-z0-9_-]/_/g' | cut -c1-32)
+sh -c 'exit 0' & dead=$!; wait $dead
+for f in "old.csv.tmp.$host.$dead.0123456789ab" "b.tkb.tmp.$host.$dead.00000000abcd" \
+         "old.csv.tmp.x$host.$dead.0123456789ab" "old.csv.tmp.$host.$$.0123456789ab" "young.csv.tmp.$host.$dead.0123456789ab"; do
+  echo t >"$T/w/$f"
+  case $f in young*) ;; *) touch -d '2 hours ago' "$T/w/$f" ;; esac
+done
+"$BIN/brt-gen" -q -o "$T/w/b.tkb" --land-vr 1 --land-vz -3 2>"$T/err" || fail "brt-gen beside stale temps: $(head -c 300 "$T/err")"
+[ "$(LC_ALL=C ls "$T/w" | tr '\n' ' ')" = "b.tkb old.csv.tmp.$host.$$.0123456789ab old.csv.tmp.x$host.$dead.0123456789ab young.csv.tmp.$host.$dead.0123456789ab " ] ||
+  fail "stale temps: left $(LC_ALL=C ls "$T/w" | tr '\n' ' ')"
+
 # ---- output encoding (issue 28): what a file brings is shown, never obeyed ----------------------
 # A name (recorded in the file's `command` too) with C0 control bytes, bytes that are not UTF-8,
 # a C1 control, DEL, a backslash and a real "€": plain tk-info prints no control byte and valid

@@ -1,5 +1,7 @@
-// Atomic writes, interrupt cleanup, reading files through mmap and stdin paths, .npy headers.
+// Atomic writes, temp names and stale temps, interrupt cleanup, reading files through mmap and stdin paths, .npy headers.
+#include <algorithm>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -95,6 +97,84 @@ TEST(TkbWrite, WritesAtomicallyAndLeavesNoTempFile) {
   tkb::File f = tkb::File::open(out, tkb::kKindBrt);
   EXPECT_EQ(f.meta_double("scale"), 2.0);
   EXPECT_EQ(f.size(), slurp(out).size());
+}
+
+// The temp names (issue 28): a file or link planted at the name the writer draws is never
+// opened; the writer draws another random part, the link's target stays as it was.
+uint64_t g_draws = 0;
+uint64_t counting_random() { return ++g_draws; }
+
+TEST(TkbWrite, PlantedLinkOrFileAtTheTempNameIsNeverOpened) {
+  TempDir dir;
+  const std::string out = dir.file("out.tkb"), victim = dir.file("victim");
+  std::ofstream(victim) << "keep";
+  g_draws = 0;
+  throwkit::detail::set_temp_random_source(counting_random);
+  ASSERT_EQ(::symlink(victim.c_str(), throwkit::temp_path_for(out, 1).c_str()), 0);       // to a file
+  ASSERT_EQ(::symlink(dir.file("nowhere").c_str(), throwkit::temp_path_for(out, 2).c_str()), 0);  // dangling
+  std::ofstream(throwkit::temp_path_for(out, 3)) << "someone's";
+  sample(1).write(out);
+  throwkit::detail::set_temp_random_source(nullptr);
+  EXPECT_EQ(g_draws, 4u);
+  EXPECT_EQ(slurp(out), sample(1).bytes());
+  EXPECT_EQ(slurp(victim), (std::vector<uint8_t>{'k', 'e', 'e', 'p'}));
+  EXPECT_EQ(slurp(throwkit::temp_path_for(out, 3)), (std::vector<uint8_t>{'s', 'o', 'm', 'e', 'o', 'n', 'e', '\'', 's'}));
+  EXPECT_EQ(dir.files().size(), 5u);  // out, victim and the three planted names, nothing else
+  EXPECT_FALSE(std::ifstream(dir.file("nowhere")).good());
+}
+
+TEST(TkbWrite, TempNameFitsNameMaxWithHostPidAndRandomPart) {
+  const std::string pid = std::to_string(::getpid());
+  const std::string t = throwkit::temp_path_for("/tmp/out.csv", 0xabcdef123456);
+  EXPECT_EQ(t.rfind("/tmp/out.csv.tmp.", 0), 0u) << t;
+  EXPECT_NE(t.find("." + pid + ".abcdef123456"), std::string::npos) << t;
+  EXPECT_EQ(t.size() - t.rfind(pid) - pid.size(), 13u) << t;
+  for (size_t n : {200, 254, 255}) {
+    std::string name(n - 4, 'a');
+    name += "\xc3\xa9.tkb";  // a two-byte character where the cut may fall
+    name = name.substr(name.size() - n);
+    const std::string tmp = throwkit::temp_path_for("/tmp/" + name, 1);
+    const std::string base = tmp.substr(5);
+    EXPECT_LE(base.size(), 255u) << n;
+    EXPECT_NE(base.find(".tmp."), std::string::npos);
+    EXPECT_NE(static_cast<unsigned char>(base[base.find(".tmp.") - 1]), 0xc3u) << "cut inside a character";
+  }
+  TempDir dir;
+  const std::string longest = dir.file(std::string(255, 'n'));
+  throwkit::write_file_atomic(longest, [](const throwkit::ByteSink& s) { s(reinterpret_cast<const uint8_t*>("x"), 1); });
+  EXPECT_EQ(dir.files(), std::vector<std::string>{std::string(255, 'n')});
+}
+
+TEST(TkbWrite, StaleTempsAreRemovedOnlyWhenThisHostsDeadAndOld) {
+  TempDir dir;
+  // a process that is gone
+  pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const std::string mine = throwkit::temp_path_for(dir.file("o.csv"), 7);  // this host, this PID
+  const std::string tail = mine.substr(mine.find(".tmp."));
+  const std::string host = tail.substr(5, tail.find('.', 5) - 5);
+  auto name = [&](const std::string& h, long pid, char r = 'a') {
+    return "o.csv.tmp." + h + "." + std::to_string(pid) + ".00000000000" + r;
+  };
+  const std::string stale = name(host, dead), other_host = name(host + "x", dead), alive = name(host, ::getppid()),
+                    young = name(host, dead, 'c');
+  for (const std::string& f : {stale, other_host, alive, young}) std::ofstream(dir.file(f)) << "t";
+  const std::string link = "l" + name(host, dead, 'b');
+  ASSERT_EQ(::symlink("o.csv", dir.file(link).c_str()), 0);
+  const std::string old = "touch -h -d '2 hours ago' ";
+  for (const std::string& f : {stale, other_host, alive, link})
+    ASSERT_EQ(std::system((old + "'" + dir.file(f) + "'").c_str()), 0);
+  EXPECT_EQ(throwkit::remove_stale_temps(dir.path()), 1);
+  std::vector<std::string> left = dir.files(), want = {other_host, alive, young, link};
+  std::sort(left.begin(), left.end());
+  std::sort(want.begin(), want.end());
+  EXPECT_EQ(left, want);
+  // every write does it in its output's folder
+  std::ofstream(dir.file(stale)) << "t";
+  ASSERT_EQ(std::system((old + "'" + dir.file(stale) + "'").c_str()), 0);
+  sample(1).write(dir.file("o.tkb"));
+  EXPECT_FALSE(std::ifstream(dir.file(stale)).good());
 }
 
 TEST(TkbWrite, OpenMapsPayloadsAlignedAndReadable) {

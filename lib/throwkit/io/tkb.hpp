@@ -86,7 +86,7 @@ class Writer {
 
   //! Serialises to bytes (what write() puts on disk).
   std::vector<uint8_t> bytes() const;
-  //! Writes PATH.tmp.PID in PATH's folder, fsyncs, renames to PATH. "-" writes to stdout.
+  //! Writes a temp file in PATH's folder (write_file_atomic), fsyncs, renames to PATH. "-" writes to stdout.
   //! Throws internal_error on I/O failure; never leaves a partial file under PATH.
   void write(const std::string& path) const;
 
