@@ -21,7 +21,7 @@ add_library(throwkit SHARED
   src/io/npy.cpp
   src/io/provenance.cpp
   src/io/schema.cpp
-  src/io/output_pair.cpp
+  src/io/output_set.cpp
   src/io/row_writer.cpp
   src/io/sha256.cpp
   src/io/tkb.cpp

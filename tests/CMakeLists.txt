@@ -53,10 +53,12 @@ if(THROWKIT_CLANGXX)
     set(fuzz_out ${PROJECT_BINARY_DIR}/bin/fuzz_tkb_reader)
     set(fuzz_srcs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tkb_reader.cpp
         ${PROJECT_SOURCE_DIR}/lib/src/io/tkb.cpp ${PROJECT_SOURCE_DIR}/lib/src/io/crc32c.cpp
-        ${PROJECT_SOURCE_DIR}/lib/src/io/atomic_file.cpp ${PROJECT_SOURCE_DIR}/lib/src/core/interrupt.cpp
+        ${PROJECT_SOURCE_DIR}/lib/src/io/atomic_file.cpp ${PROJECT_SOURCE_DIR}/lib/src/io/output_set.cpp
+        ${PROJECT_SOURCE_DIR}/lib/src/core/interrupt.cpp
         ${PROJECT_SOURCE_DIR}/lib/src/core/parse_number.cpp ${PROJECT_SOURCE_DIR}/lib/src/core/format.cpp)
     set(fuzz_hdrs ${PROJECT_SOURCE_DIR}/lib/throwkit/io/tkb.hpp ${PROJECT_SOURCE_DIR}/lib/throwkit/io/crc32c.hpp
-        ${PROJECT_SOURCE_DIR}/lib/throwkit/io/atomic_file.hpp ${PROJECT_SOURCE_DIR}/lib/throwkit/core/interrupt.hpp
+        ${PROJECT_SOURCE_DIR}/lib/throwkit/io/atomic_file.hpp ${PROJECT_SOURCE_DIR}/lib/throwkit/io/output_set.hpp
+        ${PROJECT_SOURCE_DIR}/lib/throwkit/core/interrupt.hpp
         ${PROJECT_SOURCE_DIR}/lib/throwkit/core/error.hpp ${PROJECT_SOURCE_DIR}/lib/throwkit/core/parse_number.hpp
         ${PROJECT_SOURCE_DIR}/lib/throwkit/core/format.hpp)
     add_custom_command(OUTPUT ${fuzz_out}

@@ -295,6 +295,37 @@ done
 [ "$(LC_ALL=C ls "$T/w" | tr '\n' ' ')" = "b.tkb old.csv.tmp.$host.$$.0123456789ab old.csv.tmp.x$host.$dead.0123456789ab young.csv.tmp.$host.$dead.0123456789ab " ] ||
   fail "stale temps: left $(LC_ALL=C ls "$T/w" | tr '\n' ' ')"
 
+# ---- a run's file outputs commit together or not at all (issue 28) ---------------------------------
+# A last output that fails (/dev/full: a device, written in place, as standard output is) fails the
+# run (4) and leaves none of its file outputs, complete as they are, at their names (expect checks
+# the folder is empty); a file already at such a name keeps its old content.
+full="/dev/full: cannot write: No space left on device"
+HQW=(hedgehog-query --hedgehog "$W/hh.tkb" --brt "$T/b.tkb" --targets "$W/t.txt")
+expect 4 "$full" "${HQW[@]}" -o q.csv --throwset /dev/full
+expect 4 "$full" "${HQW[@]}" -o q.jsonl --format jsonl --throwset /dev/full
+expect 4 "$full" throw-traj "${TD[@]}" -q -o x.tkb --samples /dev/full
+expect 4 "$full" throw-sim -i "$W/tr.tkb" --target 0.75,0,0.05 -o s.csv --trace /dev/full
+expect 4 "$full" throw-sim -i "$W/tr.tkb" --target 0.75,0,0.05 -o s.tkb --trace /dev/full
+expect 4 "$full" flip-solve --q $Q --no-cartesian-limit --flipset f.tkb -o /dev/full
+expect 4 "$full" bottle-sim --t-end 0.1 --trajectory t.csv -o /dev/full
+TP=(throw-plan --hedgehog "$W/hh.tkb" --brt "$T/b.tkb" --target 1,0.4,0)
+expect 0 '' "${TP[@]}" -q --rows r.csv -o p.tkb --samples s.csv --throwset t.tkb
+[ -s "$T/w/r.csv" ] && [ -s "$T/w/p.tkb" ] && [ -s "$T/w/s.csv" ] && [ -s "$T/w/t.tkb" ] || fail "throw-plan sample: outputs $(ls "$T/w")"
+expect 4 "$full" "${TP[@]}" --rows r.csv -o p.tkb --samples s.csv --throwset /dev/full
+expect 4 "$full" "${TP[@]}" --rows r.csv -o p.tkb --samples /dev/full --throwset t.tkb
+expect 4 "$full" "${TP[@]}" --rows r.csv -o /dev/full --samples s.csv --throwset t.tkb
+rm -rf "$T/w"; mkdir "$T/w"; echo old >"$T/w/q.csv"
+"$BIN/${HQW[0]}" "${HQW[@]:1}" -q -o "$T/w/q.csv" --throwset /dev/full 2>"$T/err"; st=$?
+[ $st -eq 4 ] && [ "$(cat "$T/w/q.csv")" = old ] && [ "$(ls "$T/w")" = q.csv ] ||
+  fail "hedgehog-query with a failing --throwset: exit $st, q.csv now $(head -c 60 "$T/w/q.csv"), folder $(ls "$T/w")"
+# Standard output failing after a file output: the file is not committed either.
+rm -rf "$T/w"; mkdir "$T/w"
+"$BIN/throw-traj" "${TD[@]}" -q -o "$T/w/x.tkb" --samples - >/dev/full 2>"$T/err"; st=$?
+[ $st -eq 4 ] && [ -z "$(ls -A "$T/w")" ] || fail "throw-traj --samples - >/dev/full: exit $st, left $(ls -A "$T/w")"
+# A reader that stops early is a normal end (0): the outputs complete by then are committed.
+(set -o pipefail; "$BIN/throw-traj" "${TD[@]}" -q -o "$T/w/x.tkb" --samples - 2>"$T/err" | head -1 >/dev/null); st=$?
+[ $st -eq 0 ] && [ -s "$T/w/x.tkb" ] && [ "$(ls -A "$T/w")" = x.tkb ] || fail "throw-traj --samples - | head: exit $st, folder $(ls -A "$T/w")"
+
 # ---- output encoding (issue 28): what a file brings is shown, never obeyed ----------------------
 # A name (recorded in the file's `command` too) with C0 control bytes, bytes that are not UTF-8,
 # a C1 control, DEL, a backslash and a real "€": plain tk-info prints no control byte and valid

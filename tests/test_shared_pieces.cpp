@@ -3,12 +3,15 @@
 // pair, ValueError, the bracketed maximum search, UTF-8 and JSON string escapes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -20,7 +23,7 @@
 #include "throwkit/core/value_error.hpp"
 #include "throwkit/flight/flight_time.hpp"
 #include "throwkit/io/json_text.hpp"
-#include "throwkit/io/output_pair.hpp"
+#include "throwkit/io/output_set.hpp"
 #include "throwkit/io/row_writer.hpp"
 #include "throwkit/robot/radial_distance.hpp"
 
@@ -139,14 +142,57 @@ TEST(RowWriter, CsvAndJsonLines) {
   EXPECT_THROW(rows.numbers({1, 2}), Error);
 }
 
-TEST(OutputPair, SecondFailureRemovesTheFirst) {
-  const std::string first = ::testing::TempDir() + "/pair_first.txt";
-  auto write_first = [&] { write_file_atomic(first, [](const ByteSink& s) { s(reinterpret_cast<const uint8_t*>("x"), 1); }); };
-  EXPECT_THROW(write_output_pair(first, write_first, [] { throw internal_error("disk full"); }), Error);
-  EXPECT_FALSE(std::ifstream(first).good());
-  write_output_pair(first, write_first, [] {});
-  EXPECT_TRUE(std::ifstream(first).good());
-  std::remove(first.c_str());
+TEST(OutputSet, CommitsEveryOutputOrNone) {
+  const std::string dir = ::testing::TempDir() + "/output_set";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string a = dir + "/a.txt", b = dir + "/b.txt";
+  auto put = [](const std::string& path, const char* text) {
+    write_file_atomic(path, [&](const ByteSink& s) { s(reinterpret_cast<const uint8_t*>(text), std::strlen(text)); });
+  };
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  auto entries = [&] {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  put(a, "old a");
+  // the second output fails: the first complete one is not renamed, its temp is gone, the old file stays
+  try {
+    OutputSet set;
+    put(a, "new a");
+    EXPECT_EQ(slurp(a), "old a");  // complete, but held until commit()
+    write_file_atomic(b, [](const ByteSink&) { throw internal_error("disk full"); });
+    set.commit();
+    ADD_FAILURE() << "no error";
+  } catch (const Error&) {
+  }
+  EXPECT_EQ(entries(), std::vector<std::string>{"a.txt"});
+  EXPECT_EQ(slurp(a), "old a");
+  {
+    OutputSet set;
+    put(a, "new a");
+    {
+      OutputSet inner;  // joins the outer set: its commit() renames nothing
+      put(b, "new b");
+      inner.commit();
+      EXPECT_FALSE(std::ifstream(b).good());
+    }
+    EXPECT_EQ(OutputSet::current(), &set);
+    set.commit();
+  }
+  EXPECT_EQ(OutputSet::current(), nullptr);
+  EXPECT_EQ(slurp(a), "new a");
+  EXPECT_EQ(slurp(b), "new b");
+  EXPECT_EQ(entries(), (std::vector<std::string>{"a.txt", "b.txt"}));
+  // without a set every write commits at once
+  put(b, "b again");
+  EXPECT_EQ(slurp(b), "b again");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ValueError, CarriesItsFieldAndExit2) {

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "throwkit/io/atomic_file.hpp"
-#include "throwkit/io/output_pair.hpp"
 #include "throwkit/io/row_writer.hpp"
 #include "cli/cli.hpp"
 #include "throwkit/core/error.hpp"
@@ -266,8 +265,8 @@ int body(int argc, char** argv) {
     return static_cast<int>(Exit::no_solution);
   }
 
-  auto write_flipset_file = [&] {
-    if (flipset.empty()) return;
+  // The FLIPSET and the CSV are one result: run_tool commits both or neither (io/output_set.hpp).
+  if (!flipset.empty()) {
     FlipsetRun run;
     run.command = cli::command_line(argc, argv);
     run.limits_path = loaded.limits_path;
@@ -279,9 +278,8 @@ int body(int argc, char** argv) {
       run.base_q = to_vec(base_q);
     }
     write_flipset(flipset, robot, o, run, sols);
-  };
-  // The FLIPSET and the CSV are one result: a failed CSV removes the FLIPSET again.
-  write_output_pair(flipset, write_flipset_file, [&] { write_rows(output, n, sols, format); });
+  }
+  write_rows(output, n, sols, format);
   if (!std_opts.quiet)
     std::fprintf(stderr, "flip-solve: %ld of %zu configurations feasible (%s)\n", feasible, qs.size(),
                  mode.c_str());

@@ -9,6 +9,7 @@
 
 #include "throwkit/core/error.hpp"
 #include "throwkit/core/value_error.hpp"
+#include "throwkit/io/output_set.hpp"
 
 namespace throwkit::cli {
 
@@ -42,6 +43,19 @@ int run_tool(const char* name, int argc, char** argv, int (*body)(int, char**), 
   std::signal(SIGPIPE, SIG_IGN);
   int status = 0;
   bool stdout_gone = false;  // the reader closed the pipe: nothing more to write or report
+  // The run's file outputs commit together once it has succeeded (0, or 1 with its rows);
+  // any failure, standard output's included, removes them all (io/output_set.hpp). A reader
+  // that closed the pipe is a normal end: the outputs complete by then are committed.
+  OutputSet outputs;
+  const auto commit = [&] {
+    if (status != static_cast<int>(Exit::ok) && status != static_cast<int>(Exit::no_solution)) return;
+    try {
+      outputs.commit();
+    } catch (const Error& e) {
+      print_error(name, e.what());
+      status = static_cast<int>(e.code());
+    }
+  };
   try {
     status = body(argc, argv);
   } catch (const ValueError& e) {
@@ -66,17 +80,24 @@ int run_tool(const char* name, int argc, char** argv, int (*body)(int, char**), 
   }
   // cout shares stdout's buffer: a failed flush through it shows only in cout's state and in
   // ferror(stdout), not in the return value of a later fflush.
-  if (stdout_gone) return status;
+  if (stdout_gone) {
+    commit();
+    return status;
+  }
   std::cout.flush();
   const bool cout_failed = !std::cout;
   errno = 0;
   if (cout_failed || std::fflush(stdout) != 0 || std::ferror(stdout) || std::fclose(stdout) != 0) {
-    if (errno == EPIPE) return status;  // the reader has gone: nothing more to say
+    if (errno == EPIPE) {  // the reader has gone: nothing more to say
+      commit();
+      return status;
+    }
     if (!reported)
       std::fprintf(stderr, "%s: writing to standard output failed: %s\n", name,
                    errno ? std::strerror(errno) : "write error");
     if (status == 0) status = static_cast<int>(Exit::internal);
   }
+  commit();
   return status;
 }
 

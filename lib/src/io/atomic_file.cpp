@@ -23,6 +23,7 @@
 
 #include "throwkit/core/error.hpp"
 #include "throwkit/core/interrupt.hpp"
+#include "throwkit/io/output_set.hpp"
 
 namespace throwkit {
 
@@ -156,25 +157,21 @@ class TempFile {
   TempFile& operator=(const TempFile&) = delete;
   ~TempFile() {
     if (fd_ >= 0) ::close(fd_);
-    if (!committed_) ::unlink(tmp_.c_str());
+    if (handed_) return;  // the set renames or removes it
+    ::unlink(tmp_.c_str());
     interrupt::unregister_temp(slot_);
   }
 
   void write(const uint8_t* p, size_t n) { write_all(fd_, p, n, path_); }
 
-  void commit() {
+  //! Completes the file (fsync, close) and hands it to the open OutputSet, which renames it.
+  void hand_to_set() {
     if (::fsync(fd_) != 0) fail("cannot fsync");
     int fd = fd_;
     fd_ = -1;
     if (::close(fd) != 0) fail("cannot close");
-    if (::rename(tmp_.c_str(), path_.c_str()) != 0) fail("cannot rename temp file into place");
-    committed_ = true;
-    // Make the rename itself durable; file systems that cannot fsync a folder are not an error.
-    int dir = ::open(folder_of(path_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dir >= 0) {
-      ::fsync(dir);
-      ::close(dir);
-    }
+    OutputSet::current()->adopt(tmp_, path_, slot_);
+    handed_ = true;
   }
 
  private:
@@ -184,7 +181,7 @@ class TempFile {
   std::string path_, tmp_;
   int fd_ = -1;
   int slot_ = -1;
-  bool committed_ = false;
+  bool handed_ = false;
 };
 
 // Where the bytes go: a symlink is followed (its target is replaced atomically and the link
@@ -285,20 +282,24 @@ void write_file_atomic(const std::string& path, const std::function<void(const B
   if (path == "-") return write_stdout(produce);
   const Destination d = destination(path);
   if (d.in_place) return write_in_place(d.path, produce);
-  TempFile tmp(d.path);
-  std::vector<uint8_t> buf;
-  buf.reserve(kBuffer);
-  ByteSink sink = [&](const uint8_t* p, size_t n) {
-    if (buf.size() + n > kBuffer) {
-      tmp.write(buf.data(), buf.size());
-      buf.clear();
-      if (n >= kBuffer) return tmp.write(p, n);
-    }
-    buf.insert(buf.end(), p, p + n);
-  };
-  produce(sink);
-  tmp.write(buf.data(), buf.size());
-  tmp.commit();
+  OutputSet local;  // joins the run's set when one is open: then the rename waits for its commit()
+  {
+    TempFile tmp(d.path);
+    std::vector<uint8_t> buf;
+    buf.reserve(kBuffer);
+    ByteSink sink = [&](const uint8_t* p, size_t n) {
+      if (buf.size() + n > kBuffer) {
+        tmp.write(buf.data(), buf.size());
+        buf.clear();
+        if (n >= kBuffer) return tmp.write(p, n);
+      }
+      buf.insert(buf.end(), p, p + n);
+    };
+    produce(sink);
+    tmp.write(buf.data(), buf.size());
+    tmp.hand_to_set();
+  }
+  local.commit();
 }
 
 }  // namespace throwkit
