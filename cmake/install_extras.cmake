@@ -47,7 +47,7 @@ foreach(tool IN LISTS THROWKIT_TOOLS)
   add_custom_command(OUTPUT ${page}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${THROWKIT_MAN_DIR}
     COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/man-from-help.sh $<TARGET_FILE:${tool}> ${page} ${THROWKIT_TOOLS}
-    DEPENDS ${tool} ${PROJECT_SOURCE_DIR}/scripts/man-from-help.sh
+    DEPENDS ${tool} ${PROJECT_SOURCE_DIR}/scripts/man-from-help.sh ${PROJECT_SOURCE_DIR}/scripts/temp_file.sh
     COMMENT "Man page ${tool}.1 from ${tool} --help")
   list(APPEND man_pages ${page})
   install(FILES ${PROJECT_BINARY_DIR}/bash-completion/throwkit

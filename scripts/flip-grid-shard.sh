@@ -80,28 +80,29 @@ n=${#bq[@]}
 header=$(for i in $(seq 1 "$n"); do printf 'q%d,' "$i"; done
          for i in $(seq 1 "$n"); do printf 'dq%d,' "$i"; done
          echo "v_r,v_z,omega,flight_time,land_x,land_z,peak_dq_ratio,cart_speed")
-tmp="$out.tmp.$$"
-part="$out.part.$$"
+tmp=$(temp_file "$out") || exit 4
+trap 'rm -f "$tmp"' EXIT
+part=$(temp_file "$out") || exit 4
 trap 'rm -f "$tmp" "$part"' EXIT
+err=$(temp_file "$out") || exit 4
+trap 'rm -f "$tmp" "$part" "$err"' EXIT
 echo "$header" >"$tmp"
 for v in "${values[@]}"; do
   q=("${bq[@]}")
   q[j1 - 1]=$v
   set +e
   "$BIN/flip-solve" "${rest[@]}" --grid "$inner" --grid-step "$step" --base-q "$(IFS=,; echo "${q[*]}")" \
-    --quiet -o "$part" 2>"$part.err"
+    --quiet -o "$part" 2>"$err"
   rc=$?
   set -e
   if [ $rc -eq 0 ]; then
     [ "$(head -n 1 "$part")" = "$header" ] || die "flip-solve's header is not the expected one"
     tail -n +2 "$part" >>"$tmp"
   elif [ $rc -ne 1 ]; then  # 1 = no feasible flip at this value: no rows
-    cat "$part.err" >&2
-    rm -f "$part.err"
+    cat "$err" >&2
     exit $rc
   fi
-  rm -f "$part.err"
 done
-rm -f "$part"
+rm -f "$part" "$err"
 mv "$tmp" "$out"
 trap - EXIT

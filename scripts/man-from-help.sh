@@ -22,7 +22,8 @@ summary=$(tail -n +"$((n_usage + 1))" <<<"$help" | awk 'NF == 0 { done = 1 } !do
   sed -e 's/: .*$//' -e 's/\. [A-Z(].*$//' -e 's/[.:]$//')
 # roff: a backslash is \e; a line starting with '.' or "'" would be a request, \& keeps it text.
 roff() { sed -e 's/\\/\\e/g' -e "s/^\\([.']\\)/\\\\\\&\\1/" -e 's/-/\\-/g'; }
-tmp=$out.tmp.$$
+. "$(dirname "${BASH_SOURCE[0]}")/temp_file.sh"
+tmp=$(temp_file "$out") || exit 4
 trap 'rm -f "$tmp"' EXIT
 {
   printf '.TH %s 1 "" "throwkit %s" "throwkit manual"\n' "$(printf '%s' "$name" | tr a-z A-Z)" "$version"

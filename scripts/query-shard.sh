@@ -40,8 +40,9 @@ done
 
 L=$(awk 'END { print NR }' "$targets")
 shard_bounds "$L"
-tmp="$out.tmp.$$"
-part="$out.part.$$"
+tmp=$(temp_file "$out") || exit 4
+trap 'rm -f "$tmp"' EXIT
+part=$(temp_file "$out") || exit 4
 trap 'rm -f "$tmp" "$part"' EXIT
 # the other shards' lines blank (skipped), so a bad line's reason names its line of TARGETS
 awk -v a="$a" -v b="$b" '{ print (NR > a && NR <= b) ? $0 : "" }' "$targets" >"$part"

@@ -37,7 +37,7 @@ for a in "$@"; do
 done
 T=$("$BIN/tk-info" --get count "$traj") || exit 3  # tk-info's own message names the problem
 shard_bounds "$T"
-tmp="$out.tmp.$$"
+tmp=$(temp_file "$out") || exit 4
 trap 'rm -f "$tmp"' EXIT
 set +e
 if [ "$a" -eq "$b" ]; then
@@ -49,6 +49,10 @@ fi
 rc=$?
 set -e
 [ $rc -eq 0 ] || [ $rc -eq 1 ] || exit $rc
-if [ "$a" -eq "$b" ]; then head -n 1 "$tmp" >"$tmp.h" && mv "$tmp.h" "$tmp"; fi
+if [ "$a" -eq "$b" ]; then
+  h=$(temp_file "$out") || exit 4
+  trap 'rm -f "$tmp" "$h"' EXIT
+  head -n 1 "$tmp" >"$h" && mv "$h" "$tmp"
+fi
 mv "$tmp" "$out"
 trap - EXIT

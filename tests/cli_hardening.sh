@@ -271,6 +271,23 @@ PY2
 [ ! -e "$T/ln/gone" ] || fail "a dangling link planted at NAME.tmp.PID was followed: its target was created"
 for f in x.tkb s.csv q.csv t.tkb; do [ -f "$T/ln/$f" ] && [ ! -L "$T/ln/$f" ] || fail "$f not written beside planted links"; done
 [ "$(find "$T/ln" -type f | wc -l)" -eq 4 ] || fail "temp files left beside planted links: $(find "$T/ln" -type f | head -3)"
+# The sharding scripts make their temps the same way (scripts/temp_file.sh): links at their old
+# names OUT.tmp.PID and OUT.part.PID are not followed either.
+S=$THROWKIT_SHARE/../scripts
+rm -rf "$T/ln"; mkdir "$T/ln"
+/usr/bin/python3 - "$T/ln" "$T/victim" <<'PY2'
+import os, sys
+d, victim = sys.argv[1], sys.argv[2]
+for p in range(os.getpid() + 1, os.getpid() + 4000):
+    for n in ("o.csv.tmp", "o.csv.part", "m.csv.tmp"):
+        os.symlink(victim, "%s/%s.%d" % (d, n, p))
+PY2
+BIN=$BIN bash "$S/query-shard.sh" 1/1 "$T/ln/o.csv" "$W/t.txt" --hedgehog "$W/hh.tkb" --brt "$T/b.tkb" 2>"$T/err" ||
+  fail "query-shard.sh beside planted links: $(head -c 300 "$T/err")"
+BIN=$BIN bash "$S/query-shard.sh" --merge "$T/ln/m.csv" "$T/ln/o.csv" 2>"$T/err" || fail "query-shard.sh --merge beside planted links: $(head -c 300 "$T/err")"
+[ "$(cat "$T/victim")" = keep ] || fail "query-shard.sh followed a link planted at its old temp name"
+[ "$(stat -c %a "$T/ln/m.csv")" = "$(printf '%o' $((0666 & ~$(umask))))" ] || fail "query-shard.sh --merge: mode $(stat -c %a "$T/ln/m.csv"), not a new file's"
+[ "$(find "$T/ln" -type f | wc -l)" -eq 2 ] && cmp -s "$T/ln/o.csv" "$T/ln/m.csv" || fail "query-shard.sh beside planted links: $(find "$T/ln" -type f | head -3)"
 # A legal name of 254 or 255 bytes (NAME_MAX) is written: the temp name is shortened, not the output.
 rm -rf "$T/w"; mkdir "$T/w"
 for n in 254 255; do
@@ -278,9 +295,11 @@ for n in 254 255; do
   "$BIN/brt-gen" -q -o "$T/w/$long.tkb" --land-vr 1 --land-vz -3 2>"$T/err" || fail "brt-gen -o a $n-byte name: exit $? ($(head -c 300 "$T/err"))"
   "$BIN/throw-traj" "${TD[@]}" -q -o "$T/w/${long}.trj" --samples "$T/w/${long}.csv" 2>"$T/err" ||
     fail "throw-traj -o and --samples with $n-byte names: exit $? ($(head -c 300 "$T/err"))"
-  for e in tkb trj csv; do [ -s "$T/w/$long.$e" ] || fail "the $n-byte .$e output is missing"; done
+  BIN=$BIN bash "$S/query-shard.sh" 1/1 "$T/w/$long.qry" "$W/t.txt" --hedgehog "$W/hh.tkb" --brt "$T/b.tkb" 2>"$T/err" ||
+    fail "query-shard.sh with a $n-byte name: $(head -c 300 "$T/err")"
+  for e in tkb trj csv qry; do [ -s "$T/w/$long.$e" ] || fail "the $n-byte .$e output is missing"; done
 done
-[ "$(ls "$T/w" | wc -l)" -eq 6 ] || fail "long names left: $(ls "$T/w" | grep -v '^n*\.[a-z]*$' | head -3)"
+[ "$(ls "$T/w" | wc -l)" -eq 8 ] || fail "long names left: $(ls "$T/w" | grep -v '^n*\.[a-z]*$' | head -3)"
 # Stale temps: removed only when this host's, of a process that is gone and over an hour old;
 # another host's (Slurm shards share folders across nodes), a live process's or a young one stay.
 rm -rf "$T/w"; mkdir "$T/w"

@@ -112,14 +112,13 @@ std::string hex(uint64_t v, size_t digits) {
   return s;
 }
 
-// True when NAME ends with ".tmp.HOST.PID.RANDOM" for this host; sets the PID.
+// True when NAME ends with ".tmp.HOST.PID.RANDOM" for this host (RANDOM: 12 letters or digits); sets the PID.
 bool is_own_host_temp(const std::string& name, pid_t& pid) {
   if (name.size() < kRandomDigits + 1) return false;
   const size_t rnd = name.size() - kRandomDigits;
   if (name[rnd - 1] != '.') return false;
-  for (size_t i = rnd; i < name.size(); ++i)
-    if (!std::isxdigit(static_cast<unsigned char>(name[i])) || std::isupper(static_cast<unsigned char>(name[i])))
-      return false;
+  for (size_t i = rnd; i < name.size(); ++i)  // hexadecimal here, letters and digits from mktemp (scripts)
+    if (!std::isalnum(static_cast<unsigned char>(name[i])) || static_cast<unsigned char>(name[i]) >= 0x80) return false;
   const size_t dot = name.rfind('.', rnd - 2);
   if (dot == std::string::npos || dot + 1 >= rnd - 1 || rnd - 1 - (dot + 1) > 10) return false;
   long long p = 0;

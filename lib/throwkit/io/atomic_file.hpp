@@ -56,7 +56,7 @@ void require_writable_folder(const std::string& path);
 std::string temp_path_for(const std::string& path, uint64_t random);
 
 //! Removes the temp files of write_file_atomic in FOLDER that are stale: named by the scheme
-//! above with this host's name, of a process that no longer exists, regular files last modified
+//! above (or by the scripts' scripts/temp_file.sh: RANDOM then 12 letters or digits) with this host's name, of a process that no longer exists, regular files last modified
 //! over an hour ago. Temps of another host (Slurm shards share folders across nodes), of a live
 //! process or younger ones are kept. Returns how many were removed; errors are ignored.
 int remove_stale_temps(const std::string& folder);
