@@ -66,7 +66,7 @@ void write_stdout(const std::function<void(const ByteSink&)>& produce) {
 
 // ---- the temp name scheme: NAME.tmp.HOST.PID.RANDOM in the output's folder ----------------
 
-constexpr size_t kRandomDigits = 12;  // hexadecimal digits of the random part (48 bits)
+constexpr size_t kRandomDigits = 12;  // characters of the random part (here 48 bits in hexadecimal)
 constexpr size_t kHostMax = 32;       // characters of the host's name kept
 constexpr time_t kStaleAge = 3600;    // [s] a stale temp is older than this
 
@@ -114,7 +114,7 @@ std::string hex(uint64_t v, size_t digits) {
 
 // True when NAME ends with ".tmp.HOST.PID.RANDOM" for this host (RANDOM: 12 letters or digits); sets the PID.
 bool is_own_host_temp(const std::string& name, pid_t& pid) {
-  if (name.size() < kRandomDigits + 1) return false;
+  if (name.size() < kRandomDigits + 3) return false;
   const size_t rnd = name.size() - kRandomDigits;
   if (name[rnd - 1] != '.') return false;
   for (size_t i = rnd; i < name.size(); ++i)  // hexadecimal here, letters and digits from mktemp (scripts)
@@ -133,7 +133,7 @@ bool is_own_host_temp(const std::string& name, pid_t& pid) {
   return true;
 }
 
-// Owns the temp file until commit(); the destructor removes it on any failure path.
+// Owns the temp file until hand_to_set(); the destructor removes it on any failure path before.
 class TempFile {
  public:
   explicit TempFile(const std::string& path) : path_(path) {
