@@ -116,23 +116,11 @@ double append_ramp_acc(std::vector<Piece>& out, double t, double q, double v1, d
 
 RampSpan ramp_span(double v1, double a1, double v2, double a2, double a_max, double j_max) {
   if (a1 == 0 && a2 == 0) return {ramp_time_inline(v2 - v1, a_max, j_max), (v1 + v2) / 2 * ramp_time_inline(v2 - v1, a_max, j_max)};
-  // acc_ramp_pieces' arithmetic without the pieces (this runs inside the approach's root search)
-  const AccRamp r = acc_ramp(v1, a1, v2, a2, a_max, j_max);
-  double q = 0, v = v1;
-  if (r.t1 > 0) {
-    const double s = r.t1;
-    q = s * (v1 + s * (a1 / 2 + s * r.j1 / 6));
-    v = v1 + s * (a1 + s * r.j1 / 2);
-  }
-  if (r.t2 > 0) {
-    const double s = r.t2;
-    q = q + s * (v + s * (r.ap / 2 + s * 0 / 6));
-  }
-  if (r.t3 > 0) {
-    const double s = r.t3, a_start = a2 - r.j3 * s, v_start = v2 - (a_start * s + r.j3 * s * s / 2);
-    q = q + s * (v_start + s * (a_start / 2 + s * r.j3 / 6));
-  }
-  return {r.t1 + r.t2 + r.t3, q};
+  Piece ps[3];  // on the stack: this runs inside the approach's root search
+  const int n = acc_ramp_pieces(0, 0, v1, a1, v2, a2, a_max, j_max, ps);
+  if (n == 0) return {};
+  const Piece& last = ps[n - 1];
+  return {last.t0 + last.dt, eval_piece(last, last.dt).q};
 }
 
 namespace {
