@@ -168,6 +168,8 @@ run 2 "${H[@]}" --target 1,0.4,0 --clearance -1
 one_line "clearance" "--clearance"
 run 2 "${H[@]}" --target 1,0.4,0 --select fastest
 one_line "select" "--select"
+run 2 "${H[@]}" --target 1,0.4,0 --release-accel maybe
+one_line "release-accel" "--release-accel: 'maybe' is not one of condition, full, off"
 run 2 "${H[@]}" --target 1,0.4,0 --table-size 1,1
 one_line "table size without a table" "--table-size: needs --mount table"
 printf '1 0 0 0.1 0.1\n' >"$T/bad_scene.txt"

@@ -63,6 +63,9 @@ run 2 --q 0,0,0 --dq 0,0,0; one_line_error "3 values" "--q: expected 7 comma-sep
 run 2 --q $Q --dq $DQ --select fastest; one_line_error "--select" "--select: 'fastest' is not a selection (duration)"
 run 2 --q $Q --dq $DQ --start 0,1.5,0,-2.5,0,3.5,0; one_line_error "start against the pedestal" "--start: the start pose puts panda_link6#0 within 0.02 m of pedestal"
 run 2 --q $Q --dq $DQ --row 1; one_line_error "--row" "--row needs -i FILE (see --help)"
+run 2 --q $Q --dq $DQ --ddq 0,0,0; one_line_error "--ddq 3 values" "--ddq: expected 7 comma-separated values, got 3"
+run 2 --q $Q --dq $DQ --ddq 0,0,50,0,0,0,0
+one_line_error "--ddq at the limit" "release joint acceleration ddq3 = 50 rad/s^2 is not below its limit 10 rad/s^2"
 run 2 --q $Q --dq $DQ --start 0,-0.785,0,0.1,0,1.57,0.785 -o "$T/bad.tkb"
 one_line_error "start" "start joint position q4 = 0.1 rad is outside its limits [-3.0718, -0.0698] rad"
 [ ! -e "$T/bad.tkb" ] || fail "start outside: wrote a file"
